@@ -1,0 +1,13 @@
+# Compiler flags shared by every softgpu target: warnings, the target ISA and sanitizers.
+function(softgpu_apply_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-psabi)
+  if(SOFTGPU_PORTABLE)
+    target_compile_options(${target} PUBLIC -march=x86-64-v3)
+  else()
+    target_compile_options(${target} PUBLIC -march=native)
+  endif()
+  if(SOFTGPU_SANITIZE)
+    target_compile_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE} -fno-omit-frame-pointer)
+    target_link_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE})
+  endif()
+endfunction()

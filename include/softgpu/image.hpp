@@ -1,0 +1,53 @@
+// Images: 2D arrays of texels in one Format, used as render-target attachments and read back
+// by the application. Row 0 is the top of the image.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "softgpu/format.hpp"
+
+namespace softgpu {
+
+class Image {
+ public:
+  /// Largest accepted width or height; larger requests throw std::invalid_argument.
+  static constexpr int kMaxDimension = 16384;
+
+  Image() = default;
+  Image(Format format, int width, int height);
+
+  Format format() const { return format_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t rowPitch() const { return static_cast<std::size_t>(width_) * bytesPerTexel(format_); }
+
+  std::byte* texel(int x, int y) { return data_.data() + y * rowPitch() + x * bytesPerTexel(format_); }
+  const std::byte* texel(int x, int y) const {
+    return data_.data() + y * rowPitch() + x * bytesPerTexel(format_);
+  }
+  std::span<std::byte> bytes() { return data_; }
+  std::span<const std::byte> bytes() const { return data_; }
+
+  /// Fills every texel: color formats take linear RGBA, depth formats take color.x as depth.
+  void clear(const vec4& value);
+  void clearDepth(float depth);
+
+  /// Readback helpers (row 0 = top).
+  vec4 readColor(int x, int y) const;
+  float readDepth(int x, int y) const;
+  /// The image as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes, float
+  /// formats are clamped to [0, 1] and rounded).
+  std::vector<std::uint8_t> readRGBA8() const;
+  /// Depth or R32F images as floats, row 0 = top.
+  std::vector<float> readFloats() const;
+
+ private:
+  Format format_ = Format::RGBA8_UNORM;
+  int width_ = 0, height_ = 0;
+  std::vector<std::byte> data_;
+};
+
+}  // namespace softgpu

@@ -1,0 +1,90 @@
+// The fixed-function state baked into a pipeline object: input layout, topology,
+// rasterization, depth and color output. Names and semantics follow Vulkan.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace softgpu {
+
+enum class Topology : std::uint8_t { PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan };
+enum class CullMode : std::uint8_t { None, Front, Back };
+enum class FrontFace : std::uint8_t { CounterClockwise, Clockwise };
+/// The eight comparison functions (Vulkan 26.8 "Depth Comparison Operation" order).
+enum class CompareOp : std::uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
+/// Clip-space depth range: Vulkan/D3D's 0 <= z <= w (default) or GL's -w <= z <= w.
+enum class ClipDepthRange : std::uint8_t { ZeroToOne, MinusOneToOne };
+enum class IndexType : std::uint8_t { U16, U32 };
+
+enum class VertexFormat : std::uint8_t {
+  Float1, Float2, Float3, Float4,
+  U8x4_Norm,     ///< four unsigned bytes mapped to [0, 1]
+  I16x2_Norm, I16x3_Norm, I16x4_Norm,  ///< signed 16-bit mapped to [-1, 1] (max(-1, v / 32767))
+  U32,           ///< one unsigned 32-bit integer, read with VertexInput::u32()
+};
+std::uint32_t vertexFormatSize(VertexFormat f);
+
+enum class InputRate : std::uint8_t { Vertex, Instance };
+
+struct VertexBinding {
+  std::uint32_t binding = 0;
+  std::uint32_t stride = 0;
+  InputRate rate = InputRate::Vertex;
+};
+
+struct VertexAttribute {
+  std::uint32_t location = 0;
+  std::uint32_t binding = 0;
+  VertexFormat format = VertexFormat::Float3;
+  std::uint32_t offset = 0;
+};
+
+inline constexpr int kMaxVertexAttributes = 16;
+inline constexpr int kMaxVertexBindings = 16;
+inline constexpr int kMaxColorAttachments = 8;
+
+struct VertexLayout {
+  std::vector<VertexBinding> bindings;
+  std::vector<VertexAttribute> attributes;
+};
+
+/// Window-space viewport (Vulkan 25.9 "Controlling the Viewport"): x, y of the top-left
+/// corner, size, and the depth range z is mapped to.
+struct Viewport {
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
+  float minDepth = 0.0f, maxDepth = 1.0f;
+};
+
+struct Rect {
+  std::int32_t x = 0, y = 0;
+  std::int32_t width = 0, height = 0;
+};
+
+struct DepthState {
+  bool testEnable = false;
+  bool writeEnable = false;
+  CompareOp compareOp = CompareOp::Less;
+};
+
+/// Per-channel color write mask bits.
+enum ColorComponent : std::uint8_t { R = 1, G = 2, B = 4, A = 8, RGBA = 15 };
+
+struct PipelineState {
+  VertexLayout vertexLayout;
+  Topology topology = Topology::TriangleList;
+  CullMode cullMode = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  ClipDepthRange clipDepthRange = ClipDepthRange::ZeroToOne;
+  /// The viewport; when unset, the whole render area with depth range [0, 1].
+  std::optional<Viewport> viewport;
+  /// The scissor rectangle; when unset, the whole render area.
+  std::optional<Rect> scissor;
+  /// Side of the square drawn for each point, in pixels.
+  float pointSize = 1.0f;
+  DepthState depth;
+  std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
+};
+
+}  // namespace softgpu

@@ -1,0 +1,76 @@
+// Renders one mesh with one of the built-in shading modes: the renderer behind
+// `softgpu render`. It records a command buffer per frame on the public pipeline API.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <optional>
+
+#include "softgpu/image.hpp"
+#include "softgpu/math.hpp"
+#include "softgpu/pipeline_state.hpp"
+#include "softgpu/scene/mesh.hpp"
+#include "softgpu/statistics.hpp"
+
+namespace softgpu {
+
+class Device;
+
+enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id };
+
+/// Parses "phong", "gouraud", ... ; std::nullopt for an unknown name.
+std::optional<ShadingMode> parseShadingMode(std::string_view name);
+std::string_view shadingModeName(ShadingMode mode);
+
+struct Camera {
+  vec3 eye{0.0f, 0.0f, 1.0f};
+  vec3 target{0.0f};
+  vec3 up{0.0f, 1.0f, 0.0f};
+  float fovYDegrees = 45.0f;
+  float zNear = 0.1f;
+  float zFar = 100.0f;
+};
+
+/// The camera `softgpu render` uses when given none: eye at the bounds' center plus
+/// (0, 0, 2.5 r), looking at the center, up +y, fov 45, near 0.1 r, far 10 r (r = half diagonal).
+Camera frameBounds(const Bounds& bounds);
+
+struct MeshRenderSettings {
+  int width = 1280;
+  int height = 720;
+  Camera camera;
+  ShadingMode shading = ShadingMode::Phong;
+  CullMode cull = CullMode::None;
+  bool depthTest = true;
+  vec3 color{1.0f};          ///< material color (linear)
+  vec3 background{0.0f};     ///< clear color (linear); id mode always clears to 0
+  vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
+  /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
+  bool clipSpace = false;
+};
+
+/// Holds the GPU-side copy of a mesh and renders frames of it.
+class MeshRenderer {
+ public:
+  MeshRenderer(Device& device, const Mesh& mesh, const MeshRenderSettings& settings);
+  ~MeshRenderer();
+  MeshRenderer(const MeshRenderer&) = delete;
+  MeshRenderer& operator=(const MeshRenderer&) = delete;
+
+  /// Renders one frame and waits for it.
+  void renderFrame();
+
+  /// The last frame as RGBA8 UNORM (values written as the shading computes them, as
+  /// llvmpipe's reference does; id mode holds the 24-bit id in RGB), row 0 = top.
+  const Image& color() const;
+  /// Window depth of the last frame, one float per pixel, row 0 = top (1 where nothing was drawn).
+  const Image& depth() const;
+  /// Statistics of the last frame's draw.
+  const PipelineStatistics& statistics() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace softgpu

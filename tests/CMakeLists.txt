@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and property tests of every stage, through the public API where possible.
+file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp support/*.cpp)
+add_executable(softgpu_tests ${UNIT_TEST_SOURCES})
+target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main)
+target_include_directories(softgpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(softgpu_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+softgpu_apply_options(softgpu_tests)
+gtest_discover_tests(softgpu_tests DISCOVERY_TIMEOUT 60)
+
+# Differential tests against Mesa's llvmpipe through OSMesa: the oracle for coverage and visibility.
+file(GLOB ORACLE_TEST_SOURCES CONFIGURE_DEPENDS oracle/*.cpp)
+if(ORACLE_TEST_SOURCES)
+  find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+  add_executable(softgpu_oracle_tests ${ORACLE_TEST_SOURCES})
+  target_link_libraries(softgpu_oracle_tests PRIVATE softgpu GTest::gtest_main ${OSMESA_LIBRARY})
+  target_include_directories(softgpu_oracle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(softgpu_oracle_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  softgpu_apply_options(softgpu_oracle_tests)
+  gtest_discover_tests(softgpu_oracle_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# End-to-end tests of the command-line program: they run the built binary.
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+if(CLI_TEST_SOURCES)
+  add_executable(softgpu_cli_tests ${CLI_TEST_SOURCES})
+  target_link_libraries(softgpu_cli_tests PRIVATE GTest::gtest_main stb)
+  target_compile_definitions(softgpu_cli_tests PRIVATE SOFTGPU_CLI="$<TARGET_FILE:softgpu_cli>"
+                             SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(softgpu_cli_tests softgpu_cli)
+  gtest_discover_tests(softgpu_cli_tests DISCOVERY_TIMEOUT 60)
+endif()
