@@ -41,7 +41,7 @@ find_package(CLI11 REQUIRED)
 file(GLOB SOFTGPU_CLI_SOURCES CONFIGURE_DEPENDS apps/softgpu/*.cpp)
 add_executable(softgpu_cli ${SOFTGPU_CLI_SOURCES})
 set_target_properties(softgpu_cli PROPERTIES OUTPUT_NAME softgpu)
-target_link_libraries(softgpu_cli PRIVATE softgpu CLI11::CLI11)
+target_link_libraries(softgpu_cli PRIVATE softgpu CLI11::CLI11 stb)
 softgpu_apply_options(softgpu_cli)
 
 # --- install and package config (find_package(softgpu) for users) ----------------------

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "softgpu/math/clip_depth_range.hpp"
+
 namespace softgpu {
 
 enum class Topology : std::uint8_t { PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan };
@@ -14,8 +16,6 @@ enum class CullMode : std::uint8_t { None, Front, Back };
 enum class FrontFace : std::uint8_t { CounterClockwise, Clockwise };
 /// The eight comparison functions (Vulkan 26.8 "Depth Comparison Operation" order).
 enum class CompareOp : std::uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
-/// Clip-space depth range: Vulkan/D3D's 0 <= z <= w (default) or GL's -w <= z <= w.
-enum class ClipDepthRange : std::uint8_t { ZeroToOne, MinusOneToOne };
 enum class IndexType : std::uint8_t { U16, U32 };
 
 enum class VertexFormat : std::uint8_t {

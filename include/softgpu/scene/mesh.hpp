@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,16 @@ struct Bounds {
 /// Axis-aligned bounds of the finite positions (x, y, z) that triangles use.
 Bounds computeBounds(const Mesh& mesh);
 
-/// Replaces mesh.normals with smooth normals: area-weighted face normals summed per vertex.
+/// Replaces mesh.normals with smooth normals: the face normals cross(b - a, c - a) (so each
+/// weighted by twice its triangle's area) summed per vertex, then normalized. Triangles with an
+/// index out of range or a non-finite face normal (NaN/inf positions) add nothing; a vertex
+/// whose sum is zero gets (0, 0, 1).
 void computeSmoothNormals(Mesh& mesh);
+
+/// As above, but vertices with the same key share one sum, so they get the same normal.
+/// loadObj passes each vertex's OBJ position index: split corners (one position with two
+/// texture coordinates) then stay smooth, as in the reference renderer (lpref).
+/// `sharedNormalKey` has one entry per position; keys are small integers (a dense index).
+void computeSmoothNormals(Mesh& mesh, std::span<const std::uint32_t> sharedNormalKey);
 
 }  // namespace softgpu

@@ -1,0 +1,127 @@
+// Option value parsers of the softgpu command line and the CLI11 validators made from them.
+#include "cli_parsing.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <system_error>
+
+namespace softgpu::cli {
+namespace {
+
+std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+
+[[noreturn]] void fail(std::string_view expected, std::string_view text) {
+  throw std::invalid_argument("expected " + std::string(expected) + ", got " + quoted(text));
+}
+
+/// The whole of `text` as a T, or nullopt (from_chars: no locale, no leading space or '+').
+template <class T> std::optional<T> parseNumber(std::string_view text) {
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::string numberText(double value) {
+  std::string text = std::to_string(value);
+  // to_string prints six decimals; the bounds we print read better without the trailing zeros.
+  text.erase(text.find_last_not_of('0') + 1);
+  if (text.back() == '.') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+float parseFiniteFloat(std::string_view text) {
+  const std::optional<float> value = parseNumber<float>(text);
+  if (!value || !std::isfinite(*value)) fail("a finite number", text);
+  return *value;
+}
+
+float parseFloatBetween(std::string_view text, float lo, float hi) {
+  const float value = parseFiniteFloat(text);
+  if (!(value > lo && value < hi)) {
+    const std::string range = std::isinf(hi) ? "a number > " + numberText(lo)
+                                             : "a number with " + numberText(lo) + " < value < " + numberText(hi);
+    fail(range, text);
+  }
+  return value;
+}
+
+int parseIntBetween(std::string_view text, int lo, int hi) {
+  const std::optional<int> value = parseNumber<int>(text);
+  if (!value || *value < lo || *value > hi)
+    fail("an integer from " + std::to_string(lo) + " to " + std::to_string(hi), text);
+  return *value;
+}
+
+vec3 parseVec3(std::string_view text) {
+  float xyz[3];
+  std::string_view rest = text;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = rest.find(',');
+    const bool last = i == 2;
+    if (last != (comma == std::string_view::npos)) fail("three finite numbers x,y,z", text);
+    const std::optional<float> value = parseNumber<float>(rest.substr(0, comma));
+    if (!value || !std::isfinite(*value)) fail("three finite numbers x,y,z", text);
+    xyz[i] = *value;
+    if (!last) rest.remove_prefix(comma + 1);
+  }
+  return {xyz[0], xyz[1], xyz[2]};
+}
+
+vec3 parseColor(std::string_view text) {
+  const vec3 rgb = parseVec3(text);
+  for (float c : {rgb.x, rgb.y, rgb.z})
+    if (c < 0.0f || c > 1.0f) fail("three numbers r,g,b from 0 to 1", text);
+  return rgb;
+}
+
+vec3 parseDirection(std::string_view text) {
+  const vec3 direction = parseVec3(text);
+  if (direction == vec3{0.0f}) fail("a non-zero direction x,y,z", text);
+  return direction;
+}
+
+bool parseOnOff(std::string_view text) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  fail("on or off", text);
+}
+
+Size parseSize(std::string_view text) {
+  const std::size_t x = text.find('x');
+  const std::optional<int> width = x == std::string_view::npos ? std::nullopt : parseNumber<int>(text.substr(0, x));
+  const std::optional<int> height =
+      x == std::string_view::npos ? std::nullopt : parseNumber<int>(text.substr(x + 1));
+  if (!width || !height) fail("WIDTHxHEIGHT, e.g. 1280x720", text);
+  const std::string sides = "each side from 1 to " + std::to_string(kMaxSide);
+  if (*width < 1 || *width > kMaxSide || *height < 1 || *height > kMaxSide) fail(sides, text);
+  if (std::int64_t{*width} * *height > kMaxPixels)
+    fail("at most " + std::to_string(kMaxPixels) + " pixels (e.g. 8192x8192)", text);
+  return {*width, *height};
+}
+
+void throwNotOneOf(std::string_view text, std::span<const std::string_view> names) {
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  fail("one of " + list, text);
+}
+
+CLI::Validator validatorFor(std::function<void(std::string_view)> parse) {
+  return CLI::Validator(
+      [parse = std::move(parse)](std::string& text) -> std::string {
+        try {
+          parse(text);
+          return {};
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+      },
+      "");
+}
+
+}  // namespace softgpu::cli

@@ -1,0 +1,40 @@
+// The softgpu command-line program: subcommand dispatch, --version, and the one place where
+// every exception ends up as a message on stderr and an exit status (2: usage, 1: runtime).
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "render_command.hpp"
+
+namespace {
+
+// The project version of the top CMakeLists.txt; keep the two in step.
+constexpr const char* kVersion = "softgpu 0.1.0";
+
+constexpr int kRuntimeError = 1;
+constexpr int kUsageError = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"softgpu: a software GPU pipeline on the CPU", "softgpu"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+  softgpu::cli::RenderOptions renderOptions;
+  softgpu::cli::addRenderCommand(app, renderOptions);
+  try {
+    app.parse(argc, argv);
+    // One subcommand is required and render is the only one, so parsing succeeded for it.
+    return softgpu::cli::runRender(renderOptions);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 prints --help and --version (exit code 0) and formats usage errors.
+    return app.exit(e) == 0 ? 0 : kUsageError;
+  } catch (const std::exception& e) {
+    std::cerr << "softgpu: error: " << e.what() << '\n';
+    return kRuntimeError;
+  } catch (...) {
+    std::cerr << "softgpu: error: unknown exception\n";
+    return kRuntimeError;
+  }
+}

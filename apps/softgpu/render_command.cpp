@@ -1,0 +1,285 @@
+// `softgpu render`: options -> MeshRenderSettings, then load, render, time and write.
+#include "render_command.hpp"
+
+#include <array>
+#include <bit>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "png_output.hpp"
+#include "softgpu/device.hpp"
+#include "softgpu/math/condition.hpp"
+#include "softgpu/math/projection.hpp"
+#include "softgpu/scene/builtin_models.hpp"
+#include "softgpu/scene/obj_loader.hpp"
+#include "stats_json.hpp"
+
+namespace softgpu::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxThreads = 1024;
+constexpr int kMaxRepeat = 1'000'000;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+std::span<const Choice<ShadingMode>> shadingChoices() {
+  // Built from the library's names, so the CLI accepts exactly what the renderer calls its modes.
+  static const std::array<Choice<ShadingMode>, 7> choices = [] {
+    const std::array modes{ShadingMode::Phong,  ShadingMode::Gouraud, ShadingMode::Flat, ShadingMode::Unlit,
+                           ShadingMode::Normal, ShadingMode::Depth,   ShadingMode::Id};
+    std::array<Choice<ShadingMode>, 7> table{};
+    for (std::size_t i = 0; i < table.size(); ++i) table[i] = {shadingModeName(modes[i]), modes[i]};
+    return table;
+  }();
+  return choices;
+}
+
+constexpr std::array<Choice<CullMode>, 3> kCullChoices{
+    {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
+
+template <class Names> std::string joined(const Names& names) {
+  std::string list;
+  for (std::string_view name : names) list += (list.empty() ? "" : "|") + std::string(name);
+  return list;
+}
+
+std::string builtinNameList() {
+  std::string list;
+  for (std::string_view name : builtinModelNames()) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+std::string text(float value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string text(const vec3& v) { return text(v.x) + "," + text(v.y) + "," + text(v.z); }
+
+/// Adds an option whose value `parse` checks while CLI11 parses (so a bad one is a usage error
+/// naming the option) and whose parsed value goes to `out`.
+template <class Out, class Parse>
+CLI::Option* addParsedOption(CLI::App& cmd, const std::string& name, Out& out, Parse parse,
+                             const std::string& typeName, const std::string& help) {
+  return cmd
+      .add_option_function<std::string>(
+          name, [&out, parse](const std::string& value) { out = parse(value); }, help)
+      ->check(validatorFor([parse](std::string_view value) { parse(value); }))
+      ->type_name(typeName);
+}
+
+/// The model given on the command line: a file when one exists at that path, else a built-in.
+Mesh loadModel(const std::string& model) {
+  if (model.empty()) return makeTeapot();
+  std::error_code error;
+  const bool isFile = fs::exists(model, error);
+  if (error) throw std::runtime_error("cannot read model " + model + ": " + error.message());
+  if (isFile) return loadObj(model);
+  if (std::optional<Mesh> mesh = makeBuiltinModel(model)) return *std::move(mesh);
+  throw std::runtime_error("cannot load model " + model + ": no such file, and not a built-in model (" +
+                           builtinNameList() + ")");
+}
+
+fs::path outputPath(const RenderOptions& o) {
+  if (!o.output.empty()) return o.output;
+  // The model's name without its directory: output lands where we run, as a compiler's does.
+  return o.model.empty() ? fs::path("teapot.png") : fs::path(o.model).filename().replace_extension(".png");
+}
+
+/// The camera that frames the mesh, with each part the command line gave replaced.
+Camera resolveCamera(const RenderOptions& o, const Mesh& mesh) {
+  Camera camera = frameBounds(computeBounds(mesh));
+  if (o.eye) camera.eye = *o.eye;
+  if (o.target) camera.target = *o.target;
+  if (o.up) camera.up = *o.up;
+  if (o.fovYDegrees) camera.fovYDegrees = *o.fovYDegrees;
+  if (o.zNear) camera.zNear = *o.zNear;
+  if (o.zFar) camera.zFar = *o.zFar;
+
+  if (!(camera.zNear > 0.0f))
+    throw CLI::ValidationError("--near", "the model has no extent, so the default near plane is 0: give --near and --far");
+  if (!(camera.zFar > camera.zNear)) {
+    // Name the option the user gave: the other plane is the model's default.
+    throw CLI::ValidationError(o.zFar ? "--far" : "--near", "the far plane " + text(camera.zFar) +
+                                                                 " must be farther than the near plane " +
+                                                                 text(camera.zNear));
+  }
+  const vec3 view = camera.target - camera.eye;
+  if (view == vec3{0.0f})
+    throw CLI::ValidationError(o.eye ? "--eye" : "--target", "the eye " + text(camera.eye) + " is at the target");
+  if (cross(view, camera.up) == vec3{0.0f})
+    throw CLI::ValidationError("--up", "the up direction " + text(camera.up) + " is parallel to the view direction " +
+                                           text(view));
+  return camera;
+}
+
+/// Warns when the camera's view-projection matrix stretches some direction far more than
+/// another: float rounding of positions is then amplified by that ratio, so 1e5 leaves fewer
+/// than about two correct digits (1e5 x 2^-24 ~ 0.6%) of the least-stretched coordinate.
+void warnIfIllConditioned(const Camera& camera, int width, int height) {
+  constexpr double kWorstCondition = 1e5;
+  const auto d = [](const vec3& v) { return dvec3(v); };
+  const dmat4 viewProjection =
+      perspective<double>(camera.fovYDegrees * std::numbers::pi / 180.0, double(width) / height, camera.zNear,
+                          camera.zFar) *
+      lookAt(d(camera.eye), d(camera.target), d(camera.up));
+  const double condition = conditionNumber(viewProjection);
+  if (condition > kWorstCondition)
+    std::cerr << "softgpu: warning: the camera's view-projection matrix is badly conditioned (condition number "
+              << condition << "), so vertex positions lose precision; is --fov very small?\n";
+}
+
+std::vector<double> renderTimedFrames(MeshRenderer& renderer, int repeat) {
+  const auto timeFrame = [&renderer] {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.renderFrame();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  const double first = timeFrame();
+  // The first frame warms caches and the thread pool; it is the measurement only if it is alone.
+  if (repeat == 0) return {first};
+  std::vector<double> frameMs;
+  for (int i = 0; i < repeat; ++i) frameMs.push_back(timeFrame());
+  return frameMs;
+}
+
+std::span<const std::byte> depthBytes(const std::vector<float>& depth) {
+  // The depth file is specified as little-endian float32, which is the in-memory layout here.
+  static_assert(std::endian::native == std::endian::little);
+  return std::as_bytes(std::span(depth));
+}
+
+}  // namespace
+
+CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
+  const MeshRenderSettings defaults;
+  CLI::App& cmd = *app.add_subcommand("render", "Render a mesh to a PNG image");
+  cmd.add_option("model", o.model,
+                 "OBJ file, or a built-in model when no such file exists: " + builtinNameList() +
+                     " (default: the teapot)")
+      ->type_name("MODEL");
+  cmd.add_option("-o,--output", o.output, "output PNG (default: MODEL's name with .png, in the current directory)")
+      ->type_name("FILE");
+  addParsedOption(cmd, "--size", o.size, parseSize, "WxH",
+                  "image size (default " + std::to_string(defaults.width) + "x" + std::to_string(defaults.height) + ")");
+
+  // Without camera options the camera frames the model; each one replaces just its part.
+  const std::vector<CLI::Option*> camera{
+      addParsedOption(cmd, "--eye", o.eye, parseVec3, "X,Y,Z",
+                      "camera position (default: the bounding box center + (0, 0, 2.5 r), r = half its diagonal)"),
+      addParsedOption(cmd, "--target", o.target, parseVec3, "X,Y,Z",
+                      "point looked at (default: the bounding box center)"),
+      addParsedOption(cmd, "--up", o.up, parseDirection, "X,Y,Z", "camera up direction (default 0,1,0)"),
+      addParsedOption(
+          cmd, "--fov", o.fovYDegrees, [](std::string_view value) { return parseFloatBetween(value, 0.0f, 180.0f); },
+          "DEG", "vertical field of view in degrees (default 45)"),
+      addParsedOption(
+          cmd, "--near", o.zNear, [](std::string_view value) { return parseFloatBetween(value, 0.0f, kInfinity); },
+          "N", "near plane distance, > 0 (default 0.1 r)"),
+      addParsedOption(
+          cmd, "--far", o.zFar, [](std::string_view value) { return parseFloatBetween(value, 0.0f, kInfinity); },
+          "F", "far plane distance, > near (default 10 r)"),
+  };
+
+  std::vector<std::string_view> shadingNames;
+  for (const Choice<ShadingMode>& choice : shadingChoices()) shadingNames.push_back(choice.name);
+  addParsedOption(
+      cmd, "--shading", o.settings.shading,
+      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(shadingNames),
+      "shading mode (default " + std::string(shadingModeName(defaults.shading)) +
+          "); id writes triangle index + 1 as 24-bit RGB, depth a gray preview");
+  std::vector<std::string_view> cullNames;
+  for (const Choice<CullMode>& choice : kCullChoices) cullNames.push_back(choice.name);
+  addParsedOption(
+      cmd, "--cull", o.settings.cull,
+      [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(cullNames),
+      "faces to discard (default none)");
+  addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
+  addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",
+                  "material color, 0..1 (default " + text(defaults.color) + ")");
+  addParsedOption(cmd, "--background", o.settings.background, parseColor, "R,G,B",
+                  "background color, 0..1 (default " + text(defaults.background) + ")");
+  addParsedOption(cmd, "--light", o.settings.lightDir, parseDirection, "X,Y,Z",
+                  "view-space direction towards the light (default " + text(defaults.lightDir) + ")");
+  CLI::Option* clipSpace = cmd.add_flag("--clip-space", o.settings.clipSpace,
+                                        "MODEL's positions are clip-space x, y, z and optional w: no camera");
+  for (CLI::Option* option : camera) clipSpace->excludes(option);
+
+  addParsedOption(
+      cmd, "--threads", o.threads, [](std::string_view value) { return parseIntBetween(value, 0, kMaxThreads); },
+      "N", "worker threads (default 0: one per core)");
+  cmd.add_option("--depth-out", o.depthOut,
+                 "with --shading depth: also write the window depth as W*H little-endian float32, row 0 = top")
+      ->type_name("FILE");
+  addParsedOption(
+      cmd, "--repeat", o.repeat, [](std::string_view value) { return parseIntBetween(value, 0, kMaxRepeat); }, "N",
+      "render N more frames after the first, which then only warms up (default 0)");
+  cmd.add_flag("--stats", o.stats,
+               "print one JSON line of frame times (of the repeated frames) and pipeline statistics to stdout");
+  return cmd;
+}
+
+int runRender(const RenderOptions& o) {
+  if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
+    throw CLI::ValidationError("--depth-out", "needs --shading depth");
+  const fs::path output = outputPath(o);
+  if (!o.depthOut.empty() && fs::path(o.depthOut).lexically_normal() == output.lexically_normal())
+    throw CLI::ValidationError("--depth-out", o.depthOut + " is also the PNG output");
+
+  const Mesh mesh = loadModel(o.model);
+  MeshRenderSettings settings = o.settings;
+  if (o.size) {
+    settings.width = o.size->width;
+    settings.height = o.size->height;
+  }
+  if (!settings.clipSpace) {
+    settings.camera = resolveCamera(o, mesh);
+    warnIfIllConditioned(settings.camera, settings.width, settings.height);
+  }
+
+  Device device{DeviceOptions{.threads = o.threads}};
+  MeshRenderer renderer(device, mesh, settings);
+  const std::vector<double> frameMs = renderTimedFrames(renderer, o.repeat);
+
+  // Both files are complete on disk before either replaces its target.
+  AtomicFile png(output);
+  png.write(encodePngRgb(renderer.color()));
+  std::optional<AtomicFile> depth;
+  if (!o.depthOut.empty()) {
+    const std::vector<float> depthValues = renderer.depth().readFloats();
+    depth.emplace(o.depthOut);
+    depth->write(depthBytes(depthValues));
+  }
+  png.commit();
+  if (depth) depth->commit();
+
+  // With --stats stdout carries only the JSON line, so that it can be piped as is.
+  std::ostream& log = o.stats ? std::cerr : std::cout;
+  const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
+  log << "wrote " << output.string() << " (" << size << ")\n";
+  if (depth) log << "wrote " << o.depthOut << " (" << size << " float32 depth)\n";
+  if (o.stats) {
+    std::cout << formatStatsJson({.frameMs = frameMs,
+                                  .width = settings.width,
+                                  .height = settings.height,
+                                  .triangles = mesh.triangleCount(),
+                                  .threads = device.threadCount(),
+                                  .shading = shadingModeName(settings.shading),
+                                  .statistics = renderer.statistics()})
+              << '\n';
+  }
+  return 0;
+}
+
+}  // namespace softgpu::cli

@@ -1,0 +1,56 @@
+// Formats the --stats JSON line.
+#include "stats_json.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace softgpu::cli {
+namespace {
+
+std::string milliseconds(double ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", ms);
+  return text;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2.0;
+}
+
+}  // namespace
+
+std::string formatStatsJson(const StatsReport& r) {
+  const auto [minMs, maxMs] = std::minmax_element(r.frameMs.begin(), r.frameMs.end());
+  const PipelineStatistics& s = r.statistics;
+  std::string json = "{";
+  const auto field = [&json](std::string_view name, const std::string& value) {
+    if (json.size() > 1) json += ',';
+    json += '"';
+    json += name;
+    json += "\":";
+    json += value;
+  };
+  field("frames", std::to_string(r.frameMs.size()));
+  field("median_ms", milliseconds(median(r.frameMs)));
+  field("min_ms", milliseconds(*minMs));
+  field("max_ms", milliseconds(*maxMs));
+  field("width", std::to_string(r.width));
+  field("height", std::to_string(r.height));
+  field("triangles", std::to_string(r.triangles));
+  field("threads", std::to_string(r.threads));
+  field("shading", "\"" + std::string(r.shading) + "\"");
+  field("vertices_in", std::to_string(s.verticesIn));
+  field("vertex_shader_invocations", std::to_string(s.vertexShaderInvocations));
+  field("primitives_in", std::to_string(s.primitivesIn));
+  field("primitives_invalid", std::to_string(s.primitivesInvalid));
+  field("primitives_clipped", std::to_string(s.primitivesClipped));
+  field("primitives_culled", std::to_string(s.primitivesCulled));
+  field("primitives_rasterized", std::to_string(s.primitivesRasterized));
+  field("fragments_shaded", std::to_string(s.fragmentsShaded));
+  field("depth_test_passes", std::to_string(s.depthTestPasses));
+  return json + "}";
+}
+
+}  // namespace softgpu::cli

@@ -1,0 +1,29 @@
+// The one-line JSON report of `softgpu render --stats`: frame times, the frame's size and
+// work, and the pipeline statistics of the last frame, in lpref's style (snake_case fields) so
+// that the two programs' lines can be compared side by side.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "softgpu/statistics.hpp"
+
+namespace softgpu::cli {
+
+struct StatsReport {
+  std::vector<double> frameMs;  ///< wall time of each timed frame; not empty
+  int width = 0;
+  int height = 0;
+  std::size_t triangles = 0;
+  int threads = 0;              ///< worker threads the device really uses
+  std::string_view shading;     ///< a shading mode name (plain ASCII, needs no escaping)
+  PipelineStatistics statistics;
+};
+
+/// {"frames":N,"median_ms":...,"min_ms":...,"max_ms":...,"width":...,"height":...,
+///  "triangles":...,"threads":...,"shading":"...","vertices_in":...,...} without a newline.
+std::string formatStatsJson(const StatsReport& report);
+
+}  // namespace softgpu::cli

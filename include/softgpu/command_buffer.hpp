@@ -1,0 +1,113 @@
+// Command recording: what to draw, into what, with which pipeline, buffers and uniforms.
+// A CommandBuffer is recorded on the application's thread and executed by a Queue. The
+// resources it names (images, buffers, pipelines) must outlive the submission.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <typeindex>
+#include <variant>
+#include <vector>
+
+#include "softgpu/buffer.hpp"
+#include "softgpu/detail/object_arena.hpp"
+#include "softgpu/error.hpp"
+#include "softgpu/image.hpp"
+#include "softgpu/pipeline.hpp"
+
+namespace softgpu {
+
+struct RenderTarget {
+  std::array<Image*, kMaxColorAttachments> color{};
+  int colorCount = 0;
+  Image* depth = nullptr;
+
+  static RenderTarget of(Image* color0, Image* depthImage = nullptr) {
+    RenderTarget t;
+    t.color[0] = color0;
+    t.colorCount = color0 ? 1 : 0;
+    t.depth = depthImage;
+    return t;
+  }
+};
+
+/// Attachments with a value here are cleared when rendering begins; the rest are loaded.
+struct ClearValues {
+  std::array<std::optional<vec4>, kMaxColorAttachments> color{};
+  std::optional<float> depth;
+};
+
+namespace command {
+struct BeginRendering {
+  RenderTarget target;
+  ClearValues clear;
+};
+struct EndRendering {};
+struct BindPipeline {
+  const PipelineBase* pipeline;
+};
+struct SetUniforms {
+  const void* shader;
+};
+struct BindVertexBuffer {
+  std::uint32_t binding;
+  const Buffer* buffer;
+  std::size_t offset;
+};
+struct BindIndexBuffer {
+  const Buffer* buffer;
+  IndexType type;
+  std::size_t offset;
+};
+struct Draw {
+  bool indexed;
+  std::uint32_t count;  ///< vertices, or indices when indexed
+  std::uint32_t instanceCount;
+  std::uint32_t first;  ///< first vertex, or first index when indexed
+  std::int32_t vertexOffset;
+  std::uint32_t firstInstance;
+};
+}  // namespace command
+
+using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
+                             command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
+                             command::Draw>;
+
+class CommandBuffer {
+ public:
+  void beginRendering(const RenderTarget& target, const ClearValues& clear = {});
+  void endRendering();
+  void bindPipeline(const PipelineBase& pipeline);
+  /// Replaces the bound pipeline's uniforms (its shader object) for the draws that follow.
+  template <Shader S> void setUniforms(const S& shader) {
+    if (boundShaderType_ != std::type_index(typeid(S)))
+      throw ApiError("setUniforms: the shader type does not match the bound pipeline's");
+    commands_.push_back(command::SetUniforms{uniforms_.copy(shader)});
+  }
+  void bindVertexBuffer(std::uint32_t binding, const Buffer& buffer, std::size_t offset = 0);
+  void bindIndexBuffer(const Buffer& buffer, IndexType type, std::size_t offset = 0);
+  /// Records a draw and returns its index among this buffer's draws (for statistics).
+  std::uint32_t draw(std::uint32_t vertexCount, std::uint32_t instanceCount = 1, std::uint32_t firstVertex = 0,
+                     std::uint32_t firstInstance = 0);
+  std::uint32_t drawIndexed(std::uint32_t indexCount, std::uint32_t instanceCount = 1, std::uint32_t firstIndex = 0,
+                            std::int32_t vertexOffset = 0, std::uint32_t firstInstance = 0);
+  /// Forgets every command, keeping the memory for the next recording.
+  void reset();
+
+  const std::vector<Command>& commands() const { return commands_; }
+  std::uint32_t drawCount() const { return drawCount_; }
+
+ private:
+  void requireDrawable(const char* what) const;
+
+  std::vector<Command> commands_;
+  detail::ObjectArena uniforms_;
+  bool inRendering_ = false;
+  bool indexBound_ = false;
+  const PipelineBase* boundPipeline_ = nullptr;
+  std::type_index boundShaderType_ = typeid(void);
+  std::uint32_t drawCount_ = 0;
+};
+
+}  // namespace softgpu

@@ -1,0 +1,58 @@
+// What a pipeline object carries into a draw: its state, the kernels instantiated for its
+// shader type (a "state key selects a pre-built variant", STYLE.md), and the uniforms.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "softgpu/detail/fragment_batch.hpp"
+#include "softgpu/detail/raster_primitive.hpp"
+#include "softgpu/math/vec.hpp"
+#include "softgpu/pipeline_state.hpp"
+#include "softgpu/shader.hpp"
+
+namespace softgpu::detail {
+
+/// Varyings may hold at most this many floats.
+inline constexpr int kMaxVaryingFloats = 64;
+
+/// One bound vertex buffer range.
+struct VertexStream {
+  const std::byte* data = nullptr;
+  std::size_t size = 0;
+};
+
+/// Everything vertex fetch needs for one draw.
+struct VertexFetch {
+  const VertexLayout* layout = nullptr;
+  std::array<VertexStream, kMaxVertexBindings> streams{};
+};
+
+/// Decodes the attributes of one vertex into out[location] (robust: bytes outside the
+/// bound buffer read as zero). Implemented in src/pipeline/frontend/vertex_fetch.cpp.
+void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint32_t instanceIndex, vec4* out);
+
+/// Shades `count` vertices: for each, writes the clip position (4 floats) and then the
+/// varyings to out + i * stride.
+using VertexKernel = void (*)(const void* shader, const VertexFetch& fetch, const std::uint32_t* vertexIndices,
+                              std::size_t count, std::uint32_t instanceIndex, float* out, std::size_t stride);
+/// Interpolates, shades, depth-tests and writes one batch of quads.
+using FragmentKernel = void (*)(const RasterPrimitive& primitive, const QuadBatch& batch,
+                                const AttachmentSet& attachments, FragmentCounters& counters);
+
+struct PipelineKernels {
+  VertexKernel vertex = nullptr;
+  FragmentKernel fragment = nullptr;
+  int varyingFloats = 0;
+  std::array<Interpolation, kMaxVaryingFloats> interpolation{};
+};
+
+struct DrawContext {
+  const PipelineState* state = nullptr;
+  const PipelineKernels* kernels = nullptr;
+  const void* shader = nullptr;
+  std::uint32_t drawIndex = 0;
+};
+
+}  // namespace softgpu::detail

@@ -1,0 +1,35 @@
+// What the rasterizer hands the fragment kernel: up to kQuadsPerBatch 2x2 quads of one
+// primitive, each with a 4-bit coverage mask, and where the attachments of the tile are.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "softgpu/image.hpp"
+#include "softgpu/math/lanes.hpp"
+#include "softgpu/pipeline_state.hpp"
+
+namespace softgpu::detail {
+
+/// Lanes hold whole quads: lane = 4 * quad + 2 * (y & 1) + (x & 1).
+inline constexpr int kQuadsPerBatch = kLaneCount / 4;
+
+struct QuadBatch {
+  int count = 0;
+  std::array<std::int32_t, kQuadsPerBatch> x{}, y{};          ///< top-left pixel of each quad
+  std::array<std::uint8_t, kQuadsPerBatch> coverage{};        ///< bit 2 * dy + dx per covered pixel
+};
+
+struct AttachmentSet {
+  std::array<Image*, kMaxColorAttachments> color{};
+  int colorCount = 0;
+  Image* depth = nullptr;
+};
+
+/// Fragment counts a backend worker accumulates for one draw.
+struct FragmentCounters {
+  std::uint64_t fragmentsShaded = 0;
+  std::uint64_t depthTestPasses = 0;
+};
+
+}  // namespace softgpu::detail

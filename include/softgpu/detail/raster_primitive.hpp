@@ -1,0 +1,51 @@
+// The hand-off between the frontend and the backend: a primitive after setup, as binned
+// into the tiles it touches. Interpolation data is a set of screen-space planes shared by
+// triangles, lines and points, so one fragment kernel serves all three.
+#pragma once
+
+#include <cstdint>
+
+#include "softgpu/pipeline_state.hpp"
+
+namespace softgpu::detail {
+
+struct DrawContext;
+
+/// An affine function of window position, relative to the primitive's reference point:
+/// value(x, y) = a * (x - refX) + b * (y - refY) + c.
+struct ScreenPlane {
+  float a = 0.0f, b = 0.0f, c = 0.0f;
+};
+
+enum class PrimitiveKind : std::uint8_t { Triangle, Line, Point };
+
+struct RasterPrimitive {
+  PrimitiveKind kind = PrimitiveKind::Triangle;
+  bool frontFacing = true;
+  std::uint32_t primitiveId = 0;
+  const DrawContext* draw = nullptr;
+
+  // Interpolation. With perspective barycentrics b_i = perspB_i * w and w = 1 / invW, a
+  // varying is attributes[k] + b1 * attributes[N + k] + b2 * attributes[2N + k]
+  // (the value at vertex 0 and the differences to vertices 1 and 2). noperspective varyings
+  // use the screen-linear barycentrics linearB_i instead. Flat varyings have zero differences.
+  float refX = 0.0f, refY = 0.0f;
+  ScreenPlane perspB1, perspB2, invW;
+  ScreenPlane linearB1, linearB2;
+  ScreenPlane depth;
+  float minDepth = 0.0f, maxDepth = 1.0f;  ///< the viewport's depth range, to clamp to
+  const float* attributes = nullptr;       ///< 3 * N floats, N = the draw's varying count
+
+  /// Pixels that may be covered, inclusive, already clipped to the scissor and target.
+  std::int32_t minX = 0, minY = 0, maxX = -1, maxY = -1;
+
+  // Triangles: edge functions E_i(s) = edgeA[i] * s.x + edgeB[i] * s.y + edgeC[i] at sample
+  // positions s in 1/256 pixel (pixel (i, j) samples at (256 i + 128, 256 j + 128)), oriented
+  // positive inside and with the top-left fill rule folded into edgeC: covered iff all >= 0.
+  std::int64_t edgeA[3]{}, edgeB[3]{}, edgeC[3]{};
+
+  // Lines: window endpoints; one fragment per pixel column (x-major) or row (y-major).
+  float lineX0 = 0.0f, lineY0 = 0.0f, lineX1 = 0.0f, lineY1 = 0.0f;
+};
+
+}  // namespace softgpu::detail

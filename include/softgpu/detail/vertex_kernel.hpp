@@ -1,0 +1,28 @@
+// The vertex stage instantiated for a shader type: fetch, then the shader's vertex().
+#pragma once
+
+#include <cstring>
+
+#include "softgpu/detail/draw_context.hpp"
+
+namespace softgpu::detail {
+
+template <class S>
+void shadeVertices(const void* shaderObject, const VertexFetch& fetch, const std::uint32_t* vertexIndices,
+                   std::size_t count, std::uint32_t instanceIndex, float* out, std::size_t stride) {
+  const S& shader = *static_cast<const S*>(shaderObject);
+  constexpr int kFloats = varyingFloatCount<S>();
+  vec4 attributes[kMaxVertexAttributes];
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t vertexIndex = vertexIndices[i];
+    fetchVertex(fetch, vertexIndex, instanceIndex, attributes);
+    VertexInput in{attributes, vertexIndex, instanceIndex};
+    vec4 clipPosition{0.0f, 0.0f, 0.0f, 1.0f};
+    const auto varyings = shader.vertex(in, clipPosition);
+    float* dst = out + i * stride;
+    std::memcpy(dst, &clipPosition, sizeof clipPosition);
+    if constexpr (kFloats > 0) std::memcpy(dst + 4, &varyings, kFloats * sizeof(float));
+  }
+}
+
+}  // namespace softgpu::detail

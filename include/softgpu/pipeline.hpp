@@ -1,0 +1,58 @@
+// Pipeline objects: baked fixed-function state plus the stage kernels instantiated for one
+// shader type. Creating Pipeline<S> is where the shader is compiled into the pipeline.
+#pragma once
+
+#include <memory>
+#include <typeindex>
+
+#include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/fragment_kernel.hpp"
+#include "softgpu/detail/vertex_kernel.hpp"
+#include "softgpu/pipeline_state.hpp"
+#include "softgpu/shader.hpp"
+
+namespace softgpu {
+
+/// The type-erased part of a pipeline that command buffers record.
+class PipelineBase {
+ public:
+  const PipelineState& state() const { return data_->state; }
+  const detail::PipelineKernels& kernels() const { return data_->kernels; }
+  /// The shader object given at creation: the uniforms until setUniforms replaces them.
+  const void* initialShader() const { return data_->shader.get(); }
+  std::type_index shaderType() const { return data_->shaderType; }
+
+ protected:
+  struct Data {
+    PipelineState state;
+    detail::PipelineKernels kernels;
+    std::shared_ptr<const void> shader;
+    std::type_index shaderType = typeid(void);
+  };
+  /// Checks the state (throws ApiError naming the bad field); implemented in src/pipeline.
+  static void validate(const PipelineState& state, int varyingFloats);
+  std::shared_ptr<const Data> data_;
+};
+
+template <Shader S> class Pipeline : public PipelineBase {
+ public:
+  Pipeline(const PipelineState& state, const S& shader) {
+    constexpr int kFloats = detail::varyingFloatCount<S>();
+    static_assert(kFloats <= detail::kMaxVaryingFloats, "too many varyings");
+    static_assert(sizeof(typename S::template Varyings<float>) % sizeof(float) == 0 ||
+                      std::is_empty_v<typename S::template Varyings<float>>,
+                  "Varyings<float> must hold only float members");
+    validate(state, kFloats);
+    auto data = std::make_shared<Data>();
+    data->state = state;
+    data->kernels.vertex = &detail::shadeVertices<S>;
+    data->kernels.fragment = &detail::shadeQuadBatch<S>;
+    data->kernels.varyingFloats = kFloats;
+    for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
+    data->shader = std::make_shared<const S>(shader);
+    data->shaderType = typeid(S);
+    data_ = std::move(data);
+  }
+};
+
+}  // namespace softgpu

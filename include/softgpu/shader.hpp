@@ -1,0 +1,99 @@
+// How shaders plug into the pipeline. A shader is a C++ type; a pipeline is instantiated
+// for it, so its vertex and fragment functions are inlined into the pipeline's loops (the
+// compiler is our JIT, see DESIGN.md). Uniforms are the shader object's members.
+//
+//   struct Lit {
+//     template <class F> struct Varyings { vec3T<F> normal; };   // only F members
+//     mat4 mvp; vec3 lightDir;                                    // uniforms
+//     Varyings<float> vertex(const VertexInput& in, vec4& clipPosition) const;
+//     template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in,
+//                                      FragmentOutput<F>& out) const;
+//   };
+//
+// Optional static members: `writesDepth` and `mayDiscard` (bool, default false: they decide
+// between early and late depth testing) and `interpolation` (a std::array<Interpolation, K>
+// giving the qualifier of the first K floats of Varyings; the rest are perspective-correct).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "softgpu/math.hpp"
+#include "softgpu/pipeline_state.hpp"
+
+namespace softgpu {
+
+/// Interpolation qualifiers of varyings, as in GLSL: perspective-correct (smooth), linear
+/// in window space (noperspective), or the provoking (first) vertex's value (flat).
+enum class Interpolation : std::uint8_t { Perspective, NoPerspective, Flat };
+
+/// What a vertex shader invocation reads: the fetched attributes by location (converted to
+/// float; missing components read as 0, w as 1) and the vertex and instance indices.
+struct VertexInput {
+  const vec4* attributes = nullptr;
+  std::uint32_t vertexIndex = 0;
+  std::uint32_t instanceIndex = 0;
+
+  const vec4& attribute(int location) const { return attributes[location]; }
+  vec3 attribute3(int location) const { return attributes[location].xyz(); }
+  vec2 attribute2(int location) const { return attributes[location].xy(); }
+  /// A VertexFormat::U32 attribute: the integer as fetched (not converted to float).
+  std::uint32_t u32(int location) const {
+    std::uint32_t v;
+    std::memcpy(&v, &attributes[location].x, sizeof v);
+    return v;
+  }
+};
+
+/// What a fragment shader invocation reads. With F = Lanes, each lane is one pixel of a
+/// 2x2 quad; all lanes of a batch belong to the same primitive.
+template <class F, class V> struct FragmentInput {
+  V varyings;
+  /// Window x, y of the pixel center (x + 0.5, y + 0.5), window depth z, and 1/w.
+  vec4T<F> fragCoord;
+  bool frontFacing = true;
+  std::uint32_t primitiveId = 0;
+};
+
+/// What a fragment shader writes: one color per attachment, optionally depth (only read
+/// when the shader declares writesDepth), and which lanes it discards.
+template <class F> struct FragmentOutput {
+  std::array<vec4T<F>, kMaxColorAttachments> color{};
+  F depth{};
+  Mask<F> discarded{};
+
+  void discard(const Mask<F>& lanes) { discarded = discarded || lanes; }
+};
+
+template <class S> concept Shader =
+    std::is_copy_constructible_v<S> && requires(const S& s, const VertexInput& in, vec4& pos) {
+      typename S::template Varyings<float>;
+      { s.vertex(in, pos) } -> std::same_as<typename S::template Varyings<float>>;
+    };
+
+namespace detail {
+template <class S> constexpr bool shaderWritesDepth() {
+  if constexpr (requires { S::writesDepth; }) return S::writesDepth;
+  return false;
+}
+template <class S> constexpr bool shaderMayDiscard() {
+  if constexpr (requires { S::mayDiscard; }) return S::mayDiscard;
+  return false;
+}
+/// Number of floats in the shader's varyings (an empty struct has none).
+template <class S> constexpr int varyingFloatCount() {
+  using V = typename S::template Varyings<float>;
+  if constexpr (std::is_empty_v<V>) return 0;
+  else return static_cast<int>(sizeof(V) / sizeof(float));
+}
+template <class S> constexpr Interpolation interpolationOf(int floatIndex) {
+  if constexpr (requires { S::interpolation; }) {
+    if (floatIndex < static_cast<int>(S::interpolation.size())) return S::interpolation[floatIndex];
+  }
+  return Interpolation::Perspective;
+}
+}  // namespace detail
+
+}  // namespace softgpu

@@ -1,0 +1,60 @@
+// Clipping in homogeneous clip space (before the perspective divide): Sutherland-Hodgman
+// for triangles against near, far and (only where needed) the guard band; Liang-Barsky for
+// lines against the whole view volume; whole-point culling.
+#pragma once
+
+#include <cstdint>
+
+#include "softgpu/math/vec.hpp"
+#include "softgpu/pipeline_state.hpp"
+
+namespace softgpu::detail {
+
+/// A vertex as the clipper sees it: clip position followed by `floats` varyings.
+struct ClipVertex {
+  vec4 position;
+  const float* varyings;
+};
+
+/// The planes a triangle is clipped against, as dot(plane, position) >= 0 inside.
+struct ClipPlanes {
+  static constexpr int kCount = 6;  // near, far, -x, +x, -y, +y (the last four: guard band)
+  vec4 plane[kCount];
+};
+
+/// Near and far for the depth range, and x/y planes at the guard band: |x| <= gx * w and
+/// |y| <= gy * w, where gx, gy put the band `guardPixels` beyond each viewport edge.
+ClipPlanes makeTriangleClipPlanes(ClipDepthRange range, float viewportWidth, float viewportHeight,
+                                  float guardPixels);
+
+/// Bit p set when the vertex is outside plane p.
+std::uint32_t outcode(const ClipPlanes& planes, const vec4& position);
+
+/// The largest polygon clipping a triangle against ClipPlanes can produce.
+inline constexpr int kMaxClippedVertices = 3 + ClipPlanes::kCount;
+
+/// Output polygon of the triangle clipper: positions and varyings of each vertex.
+struct ClippedPolygon {
+  int count = 0;
+  vec4 position[kMaxClippedVertices];
+  float* varyings[kMaxClippedVertices];  ///< each points at `floats` floats of caller storage
+};
+
+/// Each plane creates at most two new vertices.
+inline constexpr int kMaxNewClipVertices = 2 * ClipPlanes::kCount;
+
+/// Clips a triangle against the planes whose bits are set in `planeMask`. `storage` must hold
+/// kMaxNewClipVertices * floats floats for the new vertices' varyings. New vertices are
+/// always computed from the inside vertex towards the outside one, so a shared edge gets
+/// the same point from both triangles whatever their vertex order.
+void clipTriangle(const ClipVertex (&triangle)[3], int floats, const ClipPlanes& planes, std::uint32_t planeMask,
+                  float* storage, ClippedPolygon& out);
+
+/// Liang-Barsky clip of the segment a-b to the view volume (|x|, |y| <= w, depth range).
+/// Returns false when nothing remains; otherwise t0 <= t1 are the kept parameters.
+bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1);
+
+/// Whether a point lies inside the view volume (points are kept or culled whole).
+bool pointInsideViewVolume(const vec4& p, ClipDepthRange range);
+
+}  // namespace softgpu::detail

@@ -1,0 +1,37 @@
+// The frontend of one draw: vertex fetch and shading (each distinct vertex once), primitive
+// assembly, clipping, setup and binning into the pass's tiles.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "../raster/tile_bins.hpp"
+#include "runtime/frame_arena.hpp"
+#include "softgpu/command_buffer.hpp"
+#include "softgpu/detail/draw_context.hpp"
+#include "softgpu/statistics.hpp"
+
+namespace softgpu::detail {
+
+struct IndexSource {
+  const std::byte* data = nullptr;
+  std::size_t size = 0;  ///< bytes from the bound offset to the end of the buffer
+  IndexType type = IndexType::U32;
+};
+
+struct DrawInput {
+  const DrawContext* draw = nullptr;
+  VertexFetch fetch;
+  command::Draw params{};
+  IndexSource indices;  ///< used when params.indexed
+};
+
+struct FrontendTarget {
+  FrameArena& arena;
+  TileBins& bins;
+  int width = 0, height = 0;
+};
+
+void runDrawFrontend(const DrawInput& input, FrontendTarget& target, PipelineStatistics& stats);
+
+}  // namespace softgpu::detail

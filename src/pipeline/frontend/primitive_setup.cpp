@@ -1,0 +1,237 @@
+// Primitive setup (see primitive_setup.hpp). Bit budget: window coordinates stay within the
+// guard band (|x|, |y| < 2^15 pixels, so < 2^23 in 1/256 units); edge coefficients are
+// differences (< 2^24) and edge values products of two of them plus a constant (< 2^49):
+// int64 holds them exactly.
+#include "primitive_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace softgpu::detail {
+
+ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight) {
+  const Viewport vp = state.viewport.value_or(
+      Viewport{0.0f, 0.0f, static_cast<float>(targetWidth), static_cast<float>(targetHeight), 0.0f, 1.0f});
+  ViewportTransform t{};
+  // Vulkan 25.9: x_w = (w/2) x_ndc + (x + w/2); our NDC has +y up, so y is mirrored.
+  t.scaleX = vp.width * 0.5f;
+  t.offsetX = vp.x + vp.width * 0.5f;
+  t.scaleY = -vp.height * 0.5f;
+  t.offsetY = vp.y + vp.height * 0.5f;
+  if (state.clipDepthRange == ClipDepthRange::ZeroToOne) {
+    t.depthScale = vp.maxDepth - vp.minDepth;
+    t.depthOffset = vp.minDepth;
+  } else {
+    t.depthScale = (vp.maxDepth - vp.minDepth) * 0.5f;
+    t.depthOffset = (vp.maxDepth + vp.minDepth) * 0.5f;
+  }
+  t.minDepth = std::min(vp.minDepth, vp.maxDepth);
+  t.maxDepth = std::max(vp.minDepth, vp.maxDepth);
+  // GPUs scissor to the viewport implicitly; with a guard band we must do it explicitly.
+  std::int32_t x0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.x)));
+  std::int32_t y0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.y)));
+  std::int32_t x1 = static_cast<std::int32_t>(std::min<float>(targetWidth, std::ceil(vp.x + vp.width)));
+  std::int32_t y1 = static_cast<std::int32_t>(std::min<float>(targetHeight, std::ceil(vp.y + vp.height)));
+  if (state.scissor) {
+    const Rect& s = *state.scissor;
+    x0 = std::max(x0, s.x);
+    y0 = std::max(y0, s.y);
+    x1 = std::min<std::int64_t>(x1, std::int64_t(s.x) + s.width);
+    y1 = std::min<std::int64_t>(y1, std::int64_t(s.y) + s.height);
+  }
+  t.x0 = x0;
+  t.y0 = y0;
+  t.x1 = std::max(x0, x1);
+  t.y1 = std::max(y0, y1);
+  return t;
+}
+
+namespace {
+
+struct WindowVertex {
+  std::int64_t x, y;  ///< snapped, 1/256 pixel
+  float z;            ///< window depth
+  float invW;
+};
+
+WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
+  const float invW = 1.0f / clip.w;
+  const float xw = clip.x * invW * vp.scaleX + vp.offsetX;
+  const float yw = clip.y * invW * vp.scaleY + vp.offsetY;
+  // lrint rounds to nearest with ties to even in the default rounding mode, as llvmpipe does.
+  return {std::lrint(xw * kSubpixelScale), std::lrint(yw * kSubpixelScale), clip.z * invW * vp.depthScale + vp.depthOffset,
+          invW};
+}
+
+/// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last].
+void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int32_t& last) {
+  const std::int64_t half = kSubpixelScale / 2;
+  // ceil((lo - half) / 256) and floor((hi - half) / 256) with floor division for negatives.
+  const auto floorDiv = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+  first = static_cast<std::int32_t>(-floorDiv(-(lo - half), kSubpixelScale));
+  last = static_cast<std::int32_t>(floorDiv(hi - half, kSubpixelScale));
+}
+
+void clipBoundsToViewport(RasterPrimitive& p, const ViewportTransform& vp) {
+  p.minX = std::max(p.minX, vp.x0);
+  p.minY = std::max(p.minY, vp.y0);
+  p.maxX = std::min(p.maxX, vp.x1 - 1);
+  p.maxY = std::min(p.maxY, vp.y1 - 1);
+}
+
+/// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2, with
+/// flat components taken from the provoking vertex and their differences zero.
+void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, const float* v2,
+                     const float* flatSource, float* out) {
+  const int n = draw.kernels->varyingFloats;
+  for (int k = 0; k < n; ++k) {
+    if (draw.kernels->interpolation[k] == Interpolation::Flat) {
+      out[k] = flatSource[k];
+      out[n + k] = 0.0f;
+      out[2 * n + k] = 0.0f;
+    } else {
+      out[k] = v0[k];
+      out[n + k] = v1 ? v1[k] - v0[k] : 0.0f;
+      out[2 * n + k] = v2 ? v2[k] - v0[k] : 0.0f;
+    }
+  }
+}
+
+}  // namespace
+
+SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
+                          const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
+                          float* attributeStorage, RasterPrimitive& out) {
+  const WindowVertex w[3] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp), toWindow(v[2].position, vp)};
+  const std::int64_t area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
+  if (area == 0) return SetupResult::Culled;  // zero area after snapping: no fragments
+  // In the y-down window a positive area is clockwise as seen on screen.
+  const bool counterClockwise = area < 0;
+  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
+  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return SetupResult::Culled;
+
+  out.kind = PrimitiveKind::Triangle;
+  out.frontFacing = front;
+  out.primitiveId = primitiveId;
+  out.draw = &draw;
+
+  const std::int64_t orient = area > 0 ? 1 : -1;
+  for (int i = 0; i < 3; ++i) {
+    const WindowVertex& a = w[(i + 1) % 3];
+    const WindowVertex& b = w[(i + 2) % 3];
+    const std::int64_t A = (a.y - b.y) * orient, B = (b.x - a.x) * orient;
+    const std::int64_t C = (a.x * b.y - a.y * b.x) * orient;
+    // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top edge is
+    // horizontal with the interior below (A == 0, B > 0). Others exclude samples on them.
+    const bool topLeft = A > 0 || (A == 0 && B > 0);
+    out.edgeA[i] = A;
+    out.edgeB[i] = B;
+    out.edgeC[i] = topLeft ? C : C - 1;
+  }
+
+  std::int32_t x0, x1, y0, y1;
+  sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1);
+  sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1);
+  out.minX = x0;
+  out.maxX = x1;
+  out.minY = y0;
+  out.maxY = y1;
+  clipBoundsToViewport(out, vp);
+  if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
+
+  // Screen-linear barycentrics lambda_i = E_i(p) / area, planes in pixels relative to vertex 0
+  // (E_1 and E_2 vanish at vertex 0), computed in double and stored as float.
+  const double inv = static_cast<double>(kSubpixelScale) / static_cast<double>(area);
+  const double l1a = static_cast<double>(w[2].y - w[0].y) * inv, l1b = static_cast<double>(w[0].x - w[2].x) * inv;
+  const double l2a = static_cast<double>(w[0].y - w[1].y) * inv, l2b = static_cast<double>(w[1].x - w[0].x) * inv;
+  out.refX = static_cast<float>(static_cast<double>(w[0].x) / kSubpixelScale);
+  out.refY = static_cast<float>(static_cast<double>(w[0].y) / kSubpixelScale);
+  out.linearB1 = {static_cast<float>(l1a), static_cast<float>(l1b), 0.0f};
+  out.linearB2 = {static_cast<float>(l2a), static_cast<float>(l2b), 0.0f};
+  const double q0 = w[0].invW, q1 = w[1].invW, q2 = w[2].invW;
+  out.perspB1 = {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1), 0.0f};
+  out.perspB2 = {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2), 0.0f};
+  out.invW = {static_cast<float>(l1a * (q1 - q0) + l2a * (q2 - q0)), static_cast<float>(l1b * (q1 - q0) + l2b * (q2 - q0)),
+              static_cast<float>(q0)};
+  const double z0 = w[0].z, z1 = w[1].z, z2 = w[2].z;
+  out.depth = {static_cast<float>(l1a * (z1 - z0) + l2a * (z2 - z0)), static_cast<float>(l1b * (z1 - z0) + l2b * (z2 - z0)),
+               static_cast<float>(z0)};
+  out.minDepth = vp.minDepth;
+  out.maxDepth = vp.maxDepth;
+  writeAttributes(draw, v[0].varyings, v[1].varyings, v[2].varyings, flatSource, attributeStorage);
+  out.attributes = attributeStorage;
+  return SetupResult::Rasterize;
+}
+
+SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const DrawContext& draw,
+                      const ViewportTransform& vp, std::uint32_t primitiveId, float* attributeStorage,
+                      RasterPrimitive& out) {
+  const WindowVertex w[2] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp)};
+  if (w[0].x == w[1].x && w[0].y == w[1].y) return SetupResult::Culled;
+  out.kind = PrimitiveKind::Line;
+  out.frontFacing = true;
+  out.primitiveId = primitiveId;
+  out.draw = &draw;
+  const double x0 = static_cast<double>(w[0].x) / kSubpixelScale, y0 = static_cast<double>(w[0].y) / kSubpixelScale;
+  const double x1 = static_cast<double>(w[1].x) / kSubpixelScale, y1 = static_cast<double>(w[1].y) / kSubpixelScale;
+  out.lineX0 = static_cast<float>(x0);
+  out.lineY0 = static_cast<float>(y0);
+  out.lineX1 = static_cast<float>(x1);
+  out.lineY1 = static_cast<float>(y1);
+  out.minX = static_cast<std::int32_t>(std::floor(std::min(x0, x1)));
+  out.maxX = static_cast<std::int32_t>(std::floor(std::max(x0, x1)));
+  out.minY = static_cast<std::int32_t>(std::floor(std::min(y0, y1)));
+  out.maxY = static_cast<std::int32_t>(std::floor(std::max(y0, y1)));
+  clipBoundsToViewport(out, vp);
+  if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
+
+  // The parameter t along the segment, t = ((p - p0) . d) / |d|^2, is linear in window space.
+  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+  const double ta = dx / len2, tb = dy / len2;
+  out.refX = out.lineX0;
+  out.refY = out.lineY0;
+  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb), 0.0f};
+  out.linearB2 = {};
+  const double q0 = w[0].invW, q1 = w[1].invW;
+  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1), 0.0f};
+  out.perspB2 = {};
+  out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
+  out.depth = {static_cast<float>(ta * (w[1].z - w[0].z)), static_cast<float>(tb * (w[1].z - w[0].z)), w[0].z};
+  out.minDepth = vp.minDepth;
+  out.maxDepth = vp.maxDepth;
+  writeAttributes(draw, v[0].varyings, v[1].varyings, nullptr, flatSource, attributeStorage);
+  out.attributes = attributeStorage;
+  return SetupResult::Rasterize;
+}
+
+SetupResult setupPoint(const SetupVertex& v, const DrawContext& draw, const ViewportTransform& vp, float pointSize,
+                       std::uint32_t primitiveId, float* attributeStorage, RasterPrimitive& out) {
+  const WindowVertex w = toWindow(v.position, vp);
+  out.kind = PrimitiveKind::Point;
+  out.frontFacing = true;
+  out.primitiveId = primitiveId;
+  out.draw = &draw;
+  // The square [x - s/2, x + s/2) x [y - s/2, y + s/2) covers the pixels whose centers it holds.
+  const std::int64_t half = std::llround(pointSize * 0.5f * kSubpixelScale);
+  std::int32_t x0, x1, y0, y1;
+  sampleRange(w.x - half, w.x + half - 1, x0, x1);
+  sampleRange(w.y - half, w.y + half - 1, y0, y1);
+  out.minX = x0;
+  out.maxX = x1;
+  out.minY = y0;
+  out.maxY = y1;
+  clipBoundsToViewport(out, vp);
+  if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
+  out.refX = static_cast<float>(static_cast<double>(w.x) / kSubpixelScale);
+  out.refY = static_cast<float>(static_cast<double>(w.y) / kSubpixelScale);
+  out.linearB1 = out.linearB2 = out.perspB1 = out.perspB2 = {};
+  out.invW = {0.0f, 0.0f, w.invW};
+  out.depth = {0.0f, 0.0f, w.z};
+  out.minDepth = vp.minDepth;
+  out.maxDepth = vp.maxDepth;
+  writeAttributes(draw, v.varyings, nullptr, nullptr, v.varyings, attributeStorage);
+  out.attributes = attributeStorage;
+  return SetupResult::Rasterize;
+}
+
+}  // namespace softgpu::detail

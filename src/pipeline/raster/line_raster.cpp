@@ -1,0 +1,62 @@
+// Line coverage (rule in rasterizers.hpp), collected per 8x8 block of the tile.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "rasterizers.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+/// Block masks of one tile (at most 256 / 8 = 32 blocks a side).
+class TileBlockMasks {
+ public:
+  explicit TileBlockMasks(const Rect& tile) : tile_(tile), blocksX_((tile.width + kBlockSize - 1) / kBlockSize) {
+    masks_.fill(0);
+  }
+  void set(std::int32_t x, std::int32_t y) {
+    const int lx = x - tile_.x, ly = y - tile_.y;
+    masks_[(ly / kBlockSize) * blocksX_ + lx / kBlockSize] |= BlockMask{1} << ((ly % kBlockSize) * 8 + lx % kBlockSize);
+  }
+  void emit(QuadEmitter& emitter) const {
+    const int blocksY = (tile_.height + kBlockSize - 1) / kBlockSize;
+    for (int by = 0; by < blocksY; ++by)
+      for (int bx = 0; bx < blocksX_; ++bx)
+        if (const BlockMask m = masks_[by * blocksX_ + bx])
+          emitter.emitBlock(tile_.x + bx * kBlockSize, tile_.y + by * kBlockSize, m);
+  }
+
+ private:
+  Rect tile_;
+  int blocksX_;
+  std::array<BlockMask, 32 * 32> masks_;
+};
+
+}  // namespace
+
+void rasterizeLine(const RasterPrimitive& l, const Rect& tile, QuadEmitter& emitter) {
+  const std::int32_t minX = std::max(l.minX, tile.x), maxX = std::min(l.maxX, tile.x + tile.width - 1);
+  const std::int32_t minY = std::max(l.minY, tile.y), maxY = std::min(l.maxY, tile.y + tile.height - 1);
+  if (minX > maxX || minY > maxY) return;
+  TileBlockMasks masks(tile);
+  const double x0 = l.lineX0, y0 = l.lineY0, x1 = l.lineX1, y1 = l.lineY1;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const bool xMajor = std::abs(dx) >= std::abs(dy);
+  // Walk the major axis: pixel i is drawn when its center c = i + 0.5 lies in [lo, hi).
+  const double lo = xMajor ? std::min(x0, x1) : std::min(y0, y1);
+  const double hi = xMajor ? std::max(x0, x1) : std::max(y0, y1);
+  const std::int32_t first = static_cast<std::int32_t>(std::ceil(lo - 0.5));
+  const std::int32_t last = static_cast<std::int32_t>(std::ceil(hi - 0.5)) - 1;
+  const std::int32_t majorMin = xMajor ? minX : minY, majorMax = xMajor ? maxX : maxY;
+  for (std::int32_t i = std::max(first, majorMin); i <= std::min(last, majorMax); ++i) {
+    const double c = i + 0.5;
+    const double minor = xMajor ? y0 + (c - x0) * dy / dx : x0 + (c - y0) * dx / dy;
+    const std::int32_t j = static_cast<std::int32_t>(std::floor(minor));
+    const std::int32_t px = xMajor ? i : j, py = xMajor ? j : i;
+    if (px >= minX && px <= maxX && py >= minY && py <= maxY) masks.set(px, py);
+  }
+  masks.emit(emitter);
+}
+
+}  // namespace softgpu::detail

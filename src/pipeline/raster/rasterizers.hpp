@@ -1,0 +1,19 @@
+// Coverage of one primitive within one tile, emitted as 8x8 block masks.
+#pragma once
+
+#include "quad_emitter.hpp"
+#include "softgpu/detail/raster_primitive.hpp"
+#include "softgpu/pipeline_state.hpp"
+
+namespace softgpu::detail {
+
+/// Triangles: edge functions tested per block (reject / accept whole / per pixel).
+void rasterizeTriangle(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
+/// Lines, one pixel wide: x-major lines get one fragment per pixel column whose center lies
+/// in [min x, max x) of the segment, at the row floor(y(center)); y-major lines likewise by
+/// rows. The half-open span keeps connected strips from drawing shared vertices twice.
+void rasterizeLine(const RasterPrimitive& line, const Rect& tile, QuadEmitter& emitter);
+/// Points: the square the setup bounds hold.
+void rasterizePoint(const RasterPrimitive& point, const Rect& tile, QuadEmitter& emitter);
+
+}  // namespace softgpu::detail

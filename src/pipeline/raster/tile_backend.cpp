@@ -1,0 +1,41 @@
+// The per-tile backend (see tile_backend.hpp).
+#include "tile_backend.hpp"
+
+#include <algorithm>
+
+#include "rasterizers.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+void clearRect(Image& image, const Rect& r, const vec4& value) {
+  const std::size_t bpp = bytesPerTexel(image.format());
+  std::byte texel[16];
+  encodeColor(image.format(), value, texel);
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    std::byte* row = image.texel(r.x, y);
+    for (int x = 0; x < r.width; ++x) std::copy(texel, texel + bpp, row + x * bpp);
+  }
+}
+
+}  // namespace
+
+void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
+                std::span<FragmentCounters> countersByDraw) {
+  const Rect rect = bins.tileRect(tile);
+  for (int a = 0; a < attachments.colorCount; ++a)
+    if (clear.color[a] && attachments.color[a]) clearRect(*attachments.color[a], rect, *clear.color[a]);
+  if (clear.depth && attachments.depth) clearRect(*attachments.depth, rect, {*clear.depth, 0.0f, 0.0f, 1.0f});
+
+  for (const RasterPrimitive* prim : bins.bin(tile)) {
+    QuadEmitter emitter(*prim, attachments, countersByDraw[prim->draw->drawIndex]);
+    switch (prim->kind) {
+      case PrimitiveKind::Triangle: rasterizeTriangle(*prim, rect, emitter); break;
+      case PrimitiveKind::Line: rasterizeLine(*prim, rect, emitter); break;
+      case PrimitiveKind::Point: rasterizePoint(*prim, rect, emitter); break;
+    }
+  }
+}
+
+}  // namespace softgpu::detail

@@ -1,0 +1,18 @@
+// The backend of one tile: clear, then every binned primitive in submission order
+// rasterized into quads and shaded. One worker owns a tile, so no pixel is touched twice
+// at once and the result is the same for any number of workers.
+#pragma once
+
+#include <span>
+
+#include "softgpu/command_buffer.hpp"
+#include "softgpu/detail/fragment_batch.hpp"
+#include "tile_bins.hpp"
+
+namespace softgpu::detail {
+
+/// `countersByDraw` is indexed by DrawContext::drawIndex.
+void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
+                std::span<FragmentCounters> countersByDraw);
+
+}  // namespace softgpu::detail

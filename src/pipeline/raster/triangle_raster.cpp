@@ -1,0 +1,59 @@
+// Triangle coverage by integer edge functions with the fill rule folded into the constant
+// (see RasterPrimitive::edgeC), over 8x8 blocks: a block all outside one edge is skipped, a
+// block inside all three edges is accepted whole, the rest are tested pixel by pixel.
+#include <algorithm>
+
+#include "rasterizers.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+constexpr std::int64_t kSampleStep = 256;  // one pixel in 1/256 units
+constexpr std::int64_t kSampleOffset = 128;
+}  // namespace
+
+void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
+  const std::int32_t minX = std::max(t.minX, tile.x), maxX = std::min(t.maxX, tile.x + tile.width - 1);
+  const std::int32_t minY = std::max(t.minY, tile.y), maxY = std::min(t.maxY, tile.y + tile.height - 1);
+  if (minX > maxX || minY > maxY) return;
+  const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
+  const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
+  const std::int64_t span = kBlockSize - 1;
+
+  // Blocks are aligned to the tile grid (tile origins are multiples of 8).
+  for (std::int32_t by = minY & ~(kBlockSize - 1); by <= maxY; by += kBlockSize) {
+    for (std::int32_t bx = minX & ~(kBlockSize - 1); bx <= maxX; bx += kBlockSize) {
+      const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
+      std::int64_t origin[3];
+      bool rejected = false, inside = true;
+      for (int e = 0; e < 3; ++e) {
+        origin[e] = t.edgeA[e] * (bx * kSampleStep + kSampleOffset) + t.edgeB[e] * (by * kSampleStep + kSampleOffset) +
+                    t.edgeC[e];
+        // The extremes of a linear function over the block lie at its corners.
+        const std::int64_t c1 = origin[e] + stepX[e] * span, c2 = origin[e] + stepY[e] * span;
+        const std::int64_t c3 = c1 + stepY[e] * span;
+        const std::int64_t lo = std::min({origin[e], c1, c2, c3}), hi = std::max({origin[e], c1, c2, c3});
+        if (hi < 0) rejected = true;
+        if (lo < 0) inside = false;
+      }
+      if (rejected) continue;
+      if (inside) {
+        emitter.emitBlock(bx, by, bounds);
+        continue;
+      }
+      BlockMask mask = 0;
+      for (int row = 0; row < kBlockSize; ++row) {
+        const std::int64_t r0 = origin[0] + stepY[0] * row, r1 = origin[1] + stepY[1] * row,
+                           r2 = origin[2] + stepY[2] * row;
+        for (int col = 0; col < kBlockSize; ++col) {
+          const bool covered = (r0 + stepX[0] * col) >= 0 && (r1 + stepX[1] * col) >= 0 && (r2 + stepX[2] * col) >= 0;
+          mask |= BlockMask(covered) << (row * 8 + col);
+        }
+      }
+      mask &= bounds;
+      if (mask) emitter.emitBlock(bx, by, mask);
+    }
+  }
+}
+
+}  // namespace softgpu::detail

@@ -1,0 +1,206 @@
+// MeshRenderer: a mesh's buffers, one pipeline for the chosen shading mode, and a frame
+// recorded on the public API (see include/softgpu/render/mesh_renderer.hpp).
+#include "softgpu/render/mesh_renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "shading/mesh_shaders.hpp"
+#include "softgpu/device.hpp"
+#include "softgpu/math/projection.hpp"
+
+namespace softgpu {
+
+namespace {
+
+constexpr std::array<std::pair<std::string_view, ShadingMode>, 7> kModeNames{{
+    {"phong", ShadingMode::Phong},
+    {"gouraud", ShadingMode::Gouraud},
+    {"flat", ShadingMode::Flat},
+    {"unlit", ShadingMode::Unlit},
+    {"normal", ShadingMode::Normal},
+    {"depth", ShadingMode::Depth},
+    {"id", ShadingMode::Id},
+}};
+
+/// The draw of one shading mode: a pipeline for its shader type and the uniforms to set.
+class ModeDraw {
+ public:
+  virtual ~ModeDraw() = default;
+  virtual void record(CommandBuffer& commands, const render::MeshUniforms& uniforms) const = 0;
+};
+
+template <Shader S> class ShaderDraw final : public ModeDraw {
+ public:
+  ShaderDraw(Device& device, const PipelineState& state) : pipeline_(device.createPipeline<S>(state)) {}
+  void record(CommandBuffer& commands, const render::MeshUniforms& uniforms) const override {
+    commands.bindPipeline(pipeline_);
+    commands.setUniforms(S{uniforms});
+  }
+
+ private:
+  Pipeline<S> pipeline_;
+};
+
+std::unique_ptr<ModeDraw> makeModeDraw(ShadingMode mode, Device& device, const PipelineState& state) {
+  switch (mode) {
+    case ShadingMode::Phong:
+    case ShadingMode::Flat: return std::make_unique<ShaderDraw<render::PhongShader>>(device, state);
+    case ShadingMode::Gouraud: return std::make_unique<ShaderDraw<render::GouraudShader>>(device, state);
+    case ShadingMode::Unlit:
+    case ShadingMode::Depth: return std::make_unique<ShaderDraw<render::UnlitShader>>(device, state);
+    case ShadingMode::Normal: return std::make_unique<ShaderDraw<render::NormalShader>>(device, state);
+    case ShadingMode::Id: return std::make_unique<ShaderDraw<render::IdShader>>(device, state);
+  }
+  return nullptr;
+}
+
+/// Interleaved vertices and triangle indices; flat shading gets three vertices per triangle,
+/// each with the triangle's face normal.
+void buildVertices(const Mesh& mesh, bool faceNormals, std::vector<render::MeshVertex>& vertices,
+                   std::vector<std::uint32_t>& indices) {
+  if (!faceNormals) {
+    vertices.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      vertices[i] = {mesh.positions[i], i < mesh.normals.size() ? mesh.normals[i] : vec3{0.0f, 0.0f, 1.0f}};
+    indices = mesh.indices;
+    return;
+  }
+  vertices.resize(mesh.indices.size());
+  indices.resize(mesh.indices.size());
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const vec4 &a = mesh.positions[mesh.indices[t]], &b = mesh.positions[mesh.indices[t + 1]],
+               &c = mesh.positions[mesh.indices[t + 2]];
+    vec3 n = cross(b.xyz() - a.xyz(), c.xyz() - a.xyz());
+    const float len = length(n);
+    n = len > 0.0f ? n / len : vec3{0.0f, 0.0f, 1.0f};
+    for (int k = 0; k < 3; ++k) {
+      vertices[t + k] = {mesh.positions[mesh.indices[t + k]], n};
+      indices[t + k] = static_cast<std::uint32_t>(t + k);
+    }
+  }
+}
+
+render::MeshUniforms makeUniforms(const MeshRenderSettings& s) {
+  render::MeshUniforms u;
+  u.color = s.color;
+  u.lightDir = normalize(s.lightDir);
+  if (s.clipSpace) return u;  // identity transforms: positions are clip space already
+  // Built in double and used as float, as the llvmpipe reference does.
+  const Camera& c = s.camera;
+  const dmat4 view = lookAt(dvec3(c.eye), dvec3(c.target), dvec3(c.up));
+  const dmat4 proj = perspective<double>(c.fovYDegrees * std::numbers::pi / 180.0, double(s.width) / s.height,
+                                         c.zNear, c.zFar, ClipDepthRange::ZeroToOne);
+  u.modelView = mat4(view);
+  u.modelViewProjection = mat4(proj * view);
+  u.normalMatrix = mat3(normalMatrix(view));
+  return u;
+}
+
+/// The depth preview lpref writes: covered pixels from 255 (nearest) down to 55 (farthest
+/// covered depth), background 0.
+void writeDepthPreview(const Image& depth, Image& color) {
+  const std::vector<float> d = depth.readFloats();
+  float lo = 1.0f, hi = 0.0f;
+  for (float v : d)
+    if (v < 1.0f) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  for (int y = 0; y < depth.height(); ++y)
+    for (int x = 0; x < depth.width(); ++x) {
+      const float v = d[static_cast<std::size_t>(y) * depth.width() + x];
+      const float g = v < 1.0f ? (255.0f - 200.0f * (hi > lo ? (v - lo) / (hi - lo) : 0.0f)) / 255.0f : 0.0f;
+      encodeColor(color.format(), {g, g, g, 1.0f}, color.texel(x, y));
+    }
+}
+
+}  // namespace
+
+std::optional<ShadingMode> parseShadingMode(std::string_view name) {
+  for (const auto& [n, mode] : kModeNames)
+    if (n == name) return mode;
+  return std::nullopt;
+}
+
+std::string_view shadingModeName(ShadingMode mode) {
+  for (const auto& [n, m] : kModeNames)
+    if (m == mode) return n;
+  return "unknown";
+}
+
+Camera frameBounds(const Bounds& bounds) {
+  const vec3 c = bounds.center();
+  const float r = bounds.radius() > 0.0f ? bounds.radius() : 1.0f;
+  Camera cam;
+  cam.eye = c + vec3{0.0f, 0.0f, 2.5f * r};
+  cam.target = c;
+  cam.up = {0.0f, 1.0f, 0.0f};
+  cam.fovYDegrees = 45.0f;
+  cam.zNear = 0.1f * r;
+  cam.zFar = 10.0f * r;
+  return cam;
+}
+
+struct MeshRenderer::Impl {
+  Device& device;
+  MeshRenderSettings settings;
+  Buffer vertexBuffer, indexBuffer;
+  std::uint32_t indexCount = 0;
+  std::unique_ptr<ModeDraw> draw;
+  render::MeshUniforms uniforms;
+  Image color, depth;
+  CommandBuffer commands;
+  PipelineStatistics stats;
+
+  Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
+      : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
+    std::vector<render::MeshVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    buildVertices(mesh, s.shading == ShadingMode::Flat, vertices, indices);
+    vertexBuffer = Buffer::fromVector(vertices);
+    indexBuffer = Buffer::fromVector(indices);
+    indexCount = static_cast<std::uint32_t>(indices.size() / 3 * 3);
+
+    PipelineState state;
+    state.vertexLayout.bindings = {{0, sizeof(render::MeshVertex), InputRate::Vertex}};
+    state.vertexLayout.attributes = {{0, 0, VertexFormat::Float4, offsetof(render::MeshVertex, position)},
+                                     {1, 0, VertexFormat::Float3, offsetof(render::MeshVertex, normal)}};
+    state.topology = Topology::TriangleList;
+    state.cullMode = s.cull;
+    state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
+    draw = makeModeDraw(s.shading, device, state);
+    uniforms = makeUniforms(s);
+  }
+
+  void render() {
+    const bool idLike = settings.shading == ShadingMode::Id || settings.shading == ShadingMode::Depth;
+    const vec3 bg = idLike ? vec3{0.0f} : settings.background;
+    ClearValues clear;
+    clear.color[0] = vec4{bg, 1.0f};
+    clear.depth = 1.0f;
+    commands.reset();
+    commands.beginRendering(RenderTarget::of(&color, &depth), clear);
+    draw->record(commands, uniforms);
+    commands.bindVertexBuffer(0, vertexBuffer);
+    commands.bindIndexBuffer(indexBuffer, IndexType::U32);
+    commands.drawIndexed(indexCount);
+    commands.endRendering();
+    const Fence fence = device.queue().submit(commands);
+    fence.wait();
+    stats = fence.drawStatistics().at(0);
+    if (settings.shading == ShadingMode::Depth) writeDepthPreview(depth, color);
+  }
+};
+
+MeshRenderer::MeshRenderer(Device& device, const Mesh& mesh, const MeshRenderSettings& settings)
+    : impl_(std::make_unique<Impl>(device, mesh, settings)) {}
+MeshRenderer::~MeshRenderer() = default;
+void MeshRenderer::renderFrame() { impl_->render(); }
+const Image& MeshRenderer::color() const { return impl_->color; }
+const Image& MeshRenderer::depth() const { return impl_->depth; }
+const PipelineStatistics& MeshRenderer::statistics() const { return impl_->stats; }
+
+}  // namespace softgpu

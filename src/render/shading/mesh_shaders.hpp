@@ -1,0 +1,119 @@
+// The shaders of the built-in shading modes of MeshRenderer. Each is a shader type for
+// Device::createPipeline; their uniforms are the MeshUniforms member.
+#pragma once
+
+#include "lighting.hpp"
+#include "softgpu/shader.hpp"
+
+namespace softgpu::render {
+
+/// Vertex attributes of a mesh vertex: location 0 position (x, y, z, w), 1 normal.
+struct MeshVertex {
+  vec4 position;
+  vec3 normal;
+};
+
+struct MeshUniforms {
+  mat4 modelViewProjection;
+  mat4 modelView;
+  mat3 normalMatrix;   ///< object -> view space for normals
+  vec3 color{1.0f};
+  vec3 lightDir{0.0f, 0.0f, 1.0f};  ///< unit, view space, towards the light
+};
+
+/// Shared vertex work: clip position from the MVP.
+inline vec4 transformPosition(const MeshUniforms& u, const VertexInput& in) {
+  return u.modelViewProjection * in.attribute(0);
+}
+
+/// Per-pixel Blinn-Phong, two-sided: back faces light with the flipped normal. Also the flat
+/// mode, which feeds it face normals.
+struct PhongShader {
+  template <class F> struct Varyings {
+    vec3T<F> normal;
+    vec3T<F> viewPosition;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    const vec4 p = in.attribute(0);
+    return {u.normalMatrix * in.attribute3(1), (u.modelView * p).xyz()};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    vec3T<F> n = normalize(in.varyings.normal);
+    if (!in.frontFacing) n = -n;
+    const vec3T<F> v = -normalize(in.varyings.viewPosition);
+    const F c = blinnPhong(n, vec3T<F>(u.lightDir), v);
+    out.color[0] = {c * u.color.x, c * u.color.y, c * u.color.z, F(1.0f)};
+  }
+};
+
+/// The fixed-function per-vertex model: lighting at the vertices (front and back side, the
+/// way two-sided GL lighting picks by facing), colors interpolated.
+struct GouraudShader {
+  template <class F> struct Varyings {
+    vec3T<F> front;
+    vec3T<F> back;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    const vec3 n = normalize(u.normalMatrix * in.attribute3(1));
+    const vec3 v = -normalize((u.modelView * in.attribute(0)).xyz());
+    return {u.color * blinnPhong(n, u.lightDir, v), u.color * blinnPhong(-n, u.lightDir, v)};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const vec3T<F>& c = in.frontFacing ? in.varyings.front : in.varyings.back;
+    out.color[0] = {c.x, c.y, c.z, F(1.0f)};
+  }
+};
+
+struct UnlitShader {
+  template <class F> struct Varyings {};
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    return {};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>&, FragmentOutput<F>& out) const {
+    out.color[0] = {F(u.color.x), F(u.color.y), F(u.color.z), F(1.0f)};
+  }
+};
+
+/// The object-space normal mapped from [-1, 1] to [0, 1] per channel.
+struct NormalShader {
+  template <class F> struct Varyings {
+    vec3T<F> normal;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    return {in.attribute3(1)};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const vec3T<F> n = normalize(in.varyings.normal) * F(0.5f) + vec3T<F>(F(0.5f));
+    out.color[0] = {n.x, n.y, n.z, F(1.0f)};
+  }
+};
+
+/// Each triangle colored with (primitive index + 1) as a 24-bit number, R the high byte.
+struct IdShader {
+  template <class F> struct Varyings {};
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    return {};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const std::uint32_t id = in.primitiveId + 1;
+    const auto byte = [](std::uint32_t b) { return F(static_cast<float>(b & 255u) / 255.0f); };
+    out.color[0] = {byte(id >> 16), byte(id >> 8), byte(id), F(1.0f)};
+  }
+};
+
+}  // namespace softgpu::render

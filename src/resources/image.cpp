@@ -1,0 +1,59 @@
+// Image storage, clears and readback.
+#include "softgpu/image.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "softgpu/error.hpp"
+
+namespace softgpu {
+
+Image::Image(Format format, int width, int height) : format_(format), width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > kMaxDimension || height > kMaxDimension)
+    throw ApiError("Image: size " + std::to_string(width) + "x" + std::to_string(height) +
+                   " is outside 1.." + std::to_string(kMaxDimension));
+  data_.resize(static_cast<std::size_t>(width) * height * bytesPerTexel(format));
+}
+
+void Image::clear(const vec4& value) {
+  if (data_.empty()) return;
+  const std::size_t bpp = bytesPerTexel(format_);
+  std::byte texel[16];
+  encodeColor(format_, value, texel);
+  for (std::size_t i = 0; i < data_.size(); i += bpp) std::copy(texel, texel + bpp, data_.data() + i);
+}
+
+void Image::clearDepth(float depth) { clear({depth, 0.0f, 0.0f, 1.0f}); }
+
+vec4 Image::readColor(int x, int y) const { return decodeColor(format_, texel(x, y)); }
+float Image::readDepth(int x, int y) const { return decodeDepth(format_, texel(x, y)); }
+
+std::vector<std::uint8_t> Image::readRGBA8() const {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
+  if (format_ == Format::RGBA8_UNORM || format_ == Format::RGBA8_SRGB) {
+    std::memcpy(out.data(), data_.data(), out.size());
+    return out;
+  }
+  std::size_t i = 0;
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const vec4 c = readColor(x, y);
+      for (int ch = 0; ch < 4; ++ch) {
+        const float v = std::clamp(c[ch], 0.0f, 1.0f);
+        out[i++] = static_cast<std::uint8_t>(std::lrint(std::isnan(c[ch]) ? 0.0f : v * 255.0f));
+      }
+    }
+  return out;
+}
+
+std::vector<float> Image::readFloats() const {
+  std::vector<float> out(static_cast<std::size_t>(width_) * height_);
+  std::size_t i = 0;
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) out[i++] = readColor(x, y).x;
+  return out;
+}
+
+}  // namespace softgpu

@@ -1,0 +1,119 @@
+// Command execution (see executor.hpp).
+#include "executor.hpp"
+
+#include <string>
+
+#include "pipeline/frontend/draw_frontend.hpp"
+#include "pipeline/raster/tile_backend.hpp"
+#include "softgpu/error.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+/// Checks a render target and returns its size.
+void validateTarget(const RenderTarget& t, int& width, int& height) {
+  width = height = -1;
+  const auto take = [&](const Image* image, const std::string& name) {
+    if (width < 0) {
+      width = image->width();
+      height = image->height();
+    } else if (image->width() != width || image->height() != height) {
+      throw ApiError("beginRendering: " + name + " is " + std::to_string(image->width()) + "x" +
+                     std::to_string(image->height()) + ", other attachments are " + std::to_string(width) + "x" +
+                     std::to_string(height));
+    }
+  };
+  if (t.colorCount < 0 || t.colorCount > kMaxColorAttachments)
+    throw ApiError("beginRendering: colorCount must be 0.." + std::to_string(kMaxColorAttachments));
+  for (int i = 0; i < t.colorCount; ++i) {
+    if (t.color[i] == nullptr) throw ApiError("beginRendering: color attachment " + std::to_string(i) + " is null");
+    if (isDepthFormat(t.color[i]->format()))
+      throw ApiError("beginRendering: color attachment " + std::to_string(i) + " has depth format " +
+                     std::string(formatName(t.color[i]->format())));
+    take(t.color[i], "color attachment " + std::to_string(i));
+  }
+  if (t.depth) {
+    if (!isDepthFormat(t.depth->format()))
+      throw ApiError("beginRendering: the depth attachment has color format " +
+                     std::string(formatName(t.depth->format())));
+    take(t.depth, "the depth attachment");
+  }
+  if (width < 0) throw ApiError("beginRendering: the render target has no attachment");
+}
+
+}  // namespace
+
+Executor::Executor(int threads, int tileSize) : pool_(threads), tileSize_(tileSize) {
+  countersByWorker_.resize(pool_.size());
+}
+
+void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics) {
+  drawStatistics.assign(commands.drawCount(), PipelineStatistics{});
+  for (auto& counters : countersByWorker_) counters.assign(commands.drawCount(), FragmentCounters{});
+
+  const command::BeginRendering* pass = nullptr;
+  const PipelineBase* pipeline = nullptr;
+  const void* uniforms = nullptr;
+  std::array<VertexStream, kMaxVertexBindings> streams{};
+  IndexSource indices;
+  int width = 0, height = 0;
+  std::uint32_t drawIndex = 0;
+
+  for (const Command& c : commands.commands()) {
+    if (const auto* begin = std::get_if<command::BeginRendering>(&c)) {
+      validateTarget(begin->target, width, height);
+      pass = begin;
+      arena_.reset();
+      bins_.configure(width, height, tileSize_);
+    } else if (std::holds_alternative<command::EndRendering>(c)) {
+      runBackend(*pass, drawStatistics);
+      pass = nullptr;
+    } else if (const auto* bind = std::get_if<command::BindPipeline>(&c)) {
+      pipeline = bind->pipeline;
+      uniforms = pipeline->initialShader();
+    } else if (const auto* set = std::get_if<command::SetUniforms>(&c)) {
+      uniforms = set->shader;
+    } else if (const auto* vb = std::get_if<command::BindVertexBuffer>(&c)) {
+      streams[vb->binding] = {vb->buffer->data() + vb->offset, vb->buffer->size() - vb->offset};
+    } else if (const auto* ib = std::get_if<command::BindIndexBuffer>(&c)) {
+      indices = {ib->buffer->data() + ib->offset, ib->buffer->size() - ib->offset, ib->type};
+    } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
+      auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
+      context->state = &pipeline->state();
+      context->kernels = &pipeline->kernels();
+      context->shader = uniforms;
+      context->drawIndex = drawIndex;
+      DrawInput input;
+      input.draw = context;
+      input.fetch.layout = &pipeline->state().vertexLayout;
+      input.fetch.streams = streams;
+      input.params = *draw;
+      input.indices = indices;
+      FrontendTarget target{arena_, bins_, width, height};
+      runDrawFrontend(input, target, drawStatistics[drawIndex]);
+      ++drawIndex;
+    }
+  }
+}
+
+void Executor::runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics) {
+  AttachmentSet attachments;
+  attachments.color = pass.target.color;
+  attachments.colorCount = pass.target.colorCount;
+  attachments.depth = pass.target.depth;
+  pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
+    renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker]);
+  });
+  for (auto& counters : countersByWorker_) {
+    for (std::size_t d = 0; d < counters.size(); ++d) {
+      drawStatistics[d].fragmentsShaded += counters[d].fragmentsShaded;
+      drawStatistics[d].depthTestPasses += counters[d].depthTestPasses;
+      counters[d] = {};
+    }
+  }
+  arena_.reset();
+  bins_.clear();
+}
+
+}  // namespace softgpu::detail

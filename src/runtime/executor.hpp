@@ -1,0 +1,33 @@
+// The executor: runs a command buffer's render passes through the frontend (per draw) and
+// the backend (per tile, in parallel), and collects each draw's statistics.
+#pragma once
+
+#include <vector>
+
+#include "frame_arena.hpp"
+#include "pipeline/raster/tile_bins.hpp"
+#include "softgpu/command_buffer.hpp"
+#include "softgpu/device.hpp"
+#include "softgpu/statistics.hpp"
+#include "thread_pool.hpp"
+
+namespace softgpu::detail {
+
+class Executor {
+ public:
+  Executor(int threads, int tileSize);
+  /// Executes the commands; drawStatistics gets one entry per draw.
+  void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics);
+  int threadCount() const { return pool_.size(); }
+
+ private:
+  void runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics);
+
+  ThreadPool pool_;
+  int tileSize_;
+  FrameArena arena_;
+  TileBins bins_;
+  std::vector<std::vector<FragmentCounters>> countersByWorker_;
+};
+
+}  // namespace softgpu::detail

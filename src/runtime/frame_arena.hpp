@@ -1,0 +1,72 @@
+// A bump allocator for the data of one render pass (setup primitives, shaded vertices,
+// attribute arrays). reset() at the end of the pass keeps the memory, so a frame in the
+// steady state allocates nothing from the heap.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+namespace softgpu::detail {
+
+class FrameArena {
+ public:
+  FrameArena() = default;
+  FrameArena(const FrameArena&) = delete;
+  FrameArena& operator=(const FrameArena&) = delete;
+
+  /// Uninitialized storage for `count` objects of a trivially destructible type.
+  template <class T> T* allocate(std::size_t count = 1) {
+    static_assert(std::is_trivially_destructible_v<T>, "the arena never runs destructors");
+    return static_cast<T*>(allocateBytes(count * sizeof(T), alignof(T)));
+  }
+
+  void* allocateBytes(std::size_t size, std::size_t alignment) {
+    size = std::max<std::size_t>(size, 1);
+    while (true) {
+      if (current_ == blocks_.size()) {
+        blocks_.push_back(Block{std::make_unique<std::byte[]>(std::max(kBlockSize, size + alignment)),
+                                std::max(kBlockSize, size + alignment)});
+      }
+      Block& b = blocks_[current_];
+      const auto base = reinterpret_cast<std::uintptr_t>(b.memory.get());
+      const std::uintptr_t aligned = (base + offset_ + alignment - 1) & ~(std::uintptr_t(alignment) - 1);
+      if (aligned + size <= base + b.size) {
+        offset_ = aligned + size - base;
+        return reinterpret_cast<void*>(aligned);
+      }
+      ++current_;
+      offset_ = 0;
+    }
+  }
+
+  /// A position in the arena to roll back to, freeing what was allocated after it.
+  struct Mark {
+    std::size_t block, offset;
+  };
+  Mark mark() const { return {current_, offset_}; }
+  void rollback(Mark m) {
+    current_ = m.block;
+    offset_ = m.offset;
+  }
+
+  void reset() {
+    current_ = 0;
+    offset_ = 0;
+  }
+
+ private:
+  static constexpr std::size_t kBlockSize = 1 << 20;
+  struct Block {
+    std::unique_ptr<std::byte[]> memory;
+    std::size_t size;
+  };
+  std::vector<Block> blocks_;
+  std::size_t current_ = 0, offset_ = 0;
+};
+
+}  // namespace softgpu::detail

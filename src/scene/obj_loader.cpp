@@ -1,0 +1,327 @@
+// Wavefront OBJ file -> Mesh, the scene layer's entry point for models on disk. tinyobjloader
+// parses the face structure and groups; we split polygons, merge corners and check indices
+// so that triangle i here is triangle i (id i + 1) of the reference renderer (lpref).
+//
+// The `v`, `vn` and `vt` numbers are read by our own scan of the file, for two reasons found in
+// Debian's tinyobjloader 2.0.0~rc10: LoadObj loses the fourth `v` value (it swaps the position
+// array out before it fills vertex_weights, so the weights come back empty), and its number
+// parser is not correctly rounded and reads "nan" / "inf" as 0. We use std::from_chars, which
+// gives the same correctly rounded floats as lpref's strtof and keeps NaN and inf.
+#include "softgpu/scene/obj_loader.hpp"
+
+#include <tiny_obj_loader.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <istream>
+#include <limits>
+#include <new>
+#include <streambuf>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace softgpu {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// tinyobjloader stores a face's corner count in an unsigned char.
+constexpr std::size_t kMaxFaceCorners = 255;
+
+class ObjError {
+ public:
+  explicit ObjError(const fs::path& path) : prefix_(path.string() + ": ") {}
+  [[noreturn]] void fail(const std::string& what) const { throw LoadError(prefix_ + what); }
+  [[noreturn]] void failAtLine(std::size_t line, const std::string& what) const {
+    fail("line " + std::to_string(line) + ": " + what);
+  }
+
+ private:
+  std::string prefix_;
+};
+
+std::string readWholeFile(const fs::path& path, const ObjError& error) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) error.fail("no such file");
+  if (fs::is_directory(status)) error.fail("is a directory, not an OBJ file");
+  // Devices and pipes could be endless (/dev/zero); an OBJ is a file.
+  if (!fs::is_regular_file(status)) error.fail("not a regular file");
+
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) error.fail(std::string("cannot open: ") + std::strerror(errno));
+  std::string text;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec) text.reserve(static_cast<std::size_t>(size));
+  char chunk[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) text.append(chunk, got);
+  const bool readFailed = std::ferror(file) != 0;
+  const int readErrno = errno;
+  std::fclose(file);
+  if (readFailed) error.fail(std::string("read error: ") + std::strerror(readErrno));
+  return text;
+}
+
+// Calls visit(lineNumber, line) for each line, splitting exactly as tinyobjloader does (at
+// "\n", "\r\n" and a lone "\r"), so that our line and face counts match its own.
+template <class Visit> void forEachLine(std::string_view text, Visit visit) {
+  std::size_t lineNumber = 0, start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string_view::npos) end = text.size();
+    visit(++lineNumber, text.substr(start, end - start));
+    start = end + 1;
+    if (end < text.size() && text[end] == '\r' && start < text.size() && text[start] == '\n') ++start;
+  }
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+std::vector<std::string_view> splitTokens(std::string_view s) {
+  std::vector<std::string_view> tokens;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && isBlank(s[i])) ++i;
+    const std::size_t start = i;
+    while (i < s.size() && !isBlank(s[i])) ++i;
+    if (i > start) tokens.push_back(s.substr(start, i - start));
+  }
+  return tokens;
+}
+
+// The whole token must be a number. Out-of-range values become +-inf or 0 as strtof (lpref) has it.
+bool parseFloat(std::string_view token, float& out) {
+  if (token.size() > 1 && token[0] == '+' && token[1] != '-') token.remove_prefix(1);
+  const char* end = token.data() + token.size();
+  auto [ptr, ec] = std::from_chars(token.data(), end, out);
+  if (ec == std::errc::result_out_of_range) {
+    double wide = 0.0;
+    auto [widePtr, wideEc] = std::from_chars(token.data(), end, wide);
+    if (widePtr != end) return false;
+    if (wideEc == std::errc::result_out_of_range)
+      wide = token[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    // For exponents beyond double's range this reads 1e-999 as inf, a harmless corner case.
+    out = static_cast<float>(wide);
+    return true;
+  }
+  return ec == std::errc() && ptr == end;
+}
+
+struct VertexData {
+  std::vector<vec4> positions;
+  std::vector<vec3> normals;
+  std::vector<vec2> texcoords;
+  std::vector<std::size_t> faceLines;  ///< line number of each `f` line, in order
+};
+
+// Reads the numbers of `v`, `vn` and `vt` lines and checks the corner count of `f` lines.
+// A line is one of these when, after leading blanks, it starts with the keyword and a blank:
+// the test tinyobjloader makes, so our counts and its counts are of the same lines.
+VertexData scanVertexData(std::string_view text, const ObjError& error) {
+  VertexData data;
+  forEachLine(text, [&](std::size_t lineNumber, std::string_view line) {
+    std::size_t i = 0;
+    while (i < line.size() && isBlank(line[i])) ++i;
+    line.remove_prefix(i);
+    auto keyword = [&](std::string_view word) {
+      return line.size() > word.size() && line.substr(0, word.size()) == word && isBlank(line[word.size()]);
+    };
+    auto numbersAfter = [&](std::string_view word, std::size_t required, std::string_view what) {
+      const std::vector<std::string_view> tokens = splitTokens(line.substr(word.size()));
+      std::vector<float> values;
+      for (const std::string_view token : tokens) {
+        float value = 0.0f;
+        if (!parseFloat(token, value)) break;  // optional trailing values end at the first non-number
+        values.push_back(value);
+      }
+      if (values.size() < required)
+        error.failAtLine(lineNumber, "`" + std::string(word) + "` needs " + std::string(what) + ", got \"" +
+                                         std::string(line.substr(0, 80)) + "\"");
+      return values;
+    };
+    if (keyword("v")) {
+      const std::vector<float> v = numbersAfter("v", 3, "three numbers x y z");
+      // x y z w is the OBJ spec; x y z r g b is the vertex-color extension (MeshLab,
+      // tinyobjloader), whose fourth number is red, not w.
+      const float w = v.size() >= 4 && v.size() != 6 ? v[3] : 1.0f;
+      data.positions.emplace_back(v[0], v[1], v[2], w);
+    } else if (keyword("vn")) {
+      const std::vector<float> n = numbersAfter("vn", 3, "three numbers x y z");
+      data.normals.emplace_back(n[0], n[1], n[2]);
+    } else if (keyword("vt")) {
+      const std::vector<float> t = numbersAfter("vt", 1, "a number u");
+      data.texcoords.emplace_back(t[0], t.size() > 1 ? t[1] : 0.0f);  // the spec's default v is 0
+    } else if (keyword("f")) {
+      const std::size_t corners = splitTokens(line.substr(1)).size();
+      if (corners < 3)
+        error.failAtLine(lineNumber, "a face needs at least 3 corners, this one has " + std::to_string(corners));
+      if (corners > kMaxFaceCorners)
+        error.failAtLine(lineNumber, "a face with " + std::to_string(corners) + " corners; at most " +
+                                         std::to_string(kMaxFaceCorners) + " are supported (tinyobjloader)");
+      data.faceLines.push_back(lineNumber);
+    }
+  });
+  return data;
+}
+
+// A read-only stream over the file text we already hold, so tinyobjloader needs no second copy.
+class TextStreambuf : public std::streambuf {
+ public:
+  explicit TextStreambuf(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
+};
+
+std::string trimmed(std::string_view s) {
+  while (!s.empty() && (isBlank(s.front()) || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (isBlank(s.back()) || s.back() == '\r')) s.remove_suffix(1);
+  return std::string(s);
+}
+
+/// One corner of the file: 0-based indices, -1 for an absent texcoord or normal.
+struct CornerKey {
+  int position, texcoord, normal;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+  std::size_t operator()(const CornerKey& k) const {
+    std::uint64_t h = static_cast<std::uint32_t>(k.position) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint32_t>(k.texcoord) * 0xC2B2AE3D27D4EB4Full;
+    h ^= static_cast<std::uint32_t>(k.normal) * 0x165667B19E3779F9ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+vec3 normalizedOrDefault(const vec3& v) {
+  const float len = length(v);
+  return len > 0.0f && std::isfinite(len) ? v / len : vec3(0.0f, 0.0f, 1.0f);  // lpref's fallback
+}
+
+Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shapes, const ObjError& error) {
+  // Pass 1: check every corner, count triangles, and find whether every corner has a texcoord
+  // and a normal (only then are they used).
+  const int positionCount = static_cast<int>(data.positions.size());
+  const int texcoordCount = static_cast<int>(data.texcoords.size());
+  const int normalCount = static_cast<int>(data.normals.size());
+  bool everyCornerHasTexcoord = true, everyCornerHasNormal = true;
+  std::size_t triangleTotal = 0, faceIndex = 0;
+  auto indexText = [](int index) { return std::to_string(static_cast<long long>(index) + 1); };
+  for (const tinyobj::shape_t& shape : shapes) {
+    std::size_t offset = 0;
+    for (const unsigned char cornerCount : shape.mesh.num_face_vertices) {
+      const std::size_t line = faceIndex < data.faceLines.size() ? data.faceLines[faceIndex] : 0;
+      if (offset + cornerCount > shape.mesh.indices.size() || cornerCount < 3)
+        error.fail("inconsistent face data from tinyobjloader");
+      for (std::size_t c = 0; c < cornerCount; ++c) {
+        const tinyobj::index_t& corner = shape.mesh.indices[offset + c];
+        // tinyobjloader has already turned negative (relative) indices into 0-based ones, so a
+        // value out of [0, count) was out of range in the file too.
+        if (corner.vertex_index < 0 || corner.vertex_index >= positionCount)
+          error.failAtLine(line, "position index " + indexText(corner.vertex_index) + " is out of range (the file has " +
+                                     std::to_string(positionCount) + " `v` lines)");
+        if (corner.texcoord_index < -1 || corner.texcoord_index >= texcoordCount)
+          error.failAtLine(line, "texcoord index " + indexText(corner.texcoord_index) +
+                                     " is out of range (the file has " + std::to_string(texcoordCount) + " `vt` lines)");
+        if (corner.normal_index < -1 || corner.normal_index >= normalCount)
+          error.failAtLine(line, "normal index " + indexText(corner.normal_index) + " is out of range (the file has " +
+                                     std::to_string(normalCount) + " `vn` lines)");
+        everyCornerHasTexcoord &= corner.texcoord_index >= 0;
+        everyCornerHasNormal &= corner.normal_index >= 0;
+      }
+      offset += cornerCount;
+      triangleTotal += cornerCount - 2;
+      ++faceIndex;
+    }
+    if (offset != shape.mesh.indices.size()) error.fail("inconsistent face data from tinyobjloader");
+  }
+  if (faceIndex != data.faceLines.size()) error.fail("inconsistent face count from tinyobjloader");
+  if (triangleTotal == 0) error.fail("no faces (`f` lines): not an OBJ mesh");
+  if (triangleTotal > std::numeric_limits<std::uint32_t>::max() / 3)
+    error.fail("too many triangles (" + std::to_string(triangleTotal) + ") for 32-bit indices");
+
+  // Pass 2: fan-split each polygon (0, i, i+1) in face order, as lpref does, and give every
+  // distinct (v, vt, vn) corner one vertex. An unused vt or vn is left out of the key so that it
+  // does not split vertices for nothing.
+  Mesh mesh;
+  mesh.indices.reserve(triangleTotal * 3);
+  std::vector<std::uint32_t> positionOfVertex;  // the OBJ position index of each vertex
+  std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> vertexOfCorner;
+  auto vertexFor = [&](const tinyobj::index_t& corner) {
+    const CornerKey key{corner.vertex_index, everyCornerHasTexcoord ? corner.texcoord_index : -1,
+                        everyCornerHasNormal ? corner.normal_index : -1};
+    auto [it, inserted] = vertexOfCorner.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+    if (inserted) {
+      mesh.positions.push_back(data.positions[key.position]);
+      positionOfVertex.push_back(static_cast<std::uint32_t>(key.position));
+      if (everyCornerHasTexcoord) mesh.texcoords.push_back(data.texcoords[key.texcoord]);
+      if (everyCornerHasNormal) mesh.normals.push_back(normalizedOrDefault(data.normals[key.normal]));
+    }
+    return it->second;
+  };
+  for (const tinyobj::shape_t& shape : shapes) {
+    MeshGroup group{trimmed(shape.name), static_cast<std::uint32_t>(mesh.triangleCount()), 0};
+    std::size_t offset = 0;
+    for (const unsigned char cornerCount : shape.mesh.num_face_vertices) {
+      const tinyobj::index_t* corners = &shape.mesh.indices[offset];
+      const std::uint32_t first = vertexFor(corners[0]);
+      std::uint32_t previous = vertexFor(corners[1]);
+      for (std::size_t c = 2; c < cornerCount; ++c) {
+        const std::uint32_t current = vertexFor(corners[c]);
+        mesh.indices.insert(mesh.indices.end(), {first, previous, current});
+        previous = current;
+      }
+      offset += cornerCount;
+    }
+    group.triangleCount = static_cast<std::uint32_t>(mesh.triangleCount()) - group.firstTriangle;
+    if (group.triangleCount > 0) mesh.groups.push_back(std::move(group));
+  }
+  // lpref sums face normals per OBJ position, not per (v, vt, vn) corner: do the same, so that
+  // a texture seam does not become a shading seam and both renderers shade alike.
+  if (!everyCornerHasNormal) computeSmoothNormals(mesh, positionOfVertex);
+  return mesh;
+}
+
+Mesh loadObjText(std::string& text, const ObjError& error) {
+  if (const void* nul = std::memchr(text.data(), '\0', text.size()))
+    error.fail("binary data (a NUL byte at offset " + std::to_string(static_cast<const char*>(nul) - text.data()) +
+               "): not an OBJ text file");
+  const VertexData data = scanVertexData(text, error);
+
+  TextStreambuf buffer(text);
+  std::istream stream(&buffer);
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, parseError;
+  // No material reader: a model never makes us open other files. triangulate = false, because
+  // tinyobjloader would split quads along their shorter diagonal and change triangle order.
+  const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &parseError, &stream,
+                                       /*readMatFn=*/nullptr, /*triangulate=*/false,
+                                       /*default_vcols_fallback=*/false);
+  if (!parsed) error.fail(trimmed(parseError.empty() ? std::string("tinyobjloader failed") : parseError));
+  // The warnings that matter (short faces, indices out of range) are checked by us with line
+  // numbers; the rest (missing materials) do not affect geometry.
+  if (attrib.vertices.size() != data.positions.size() * 3 || attrib.normals.size() != data.normals.size() * 3 ||
+      attrib.texcoords.size() != data.texcoords.size() * 2)
+    error.fail("inconsistent vertex counts from tinyobjloader");
+  return buildMesh(data, shapes, error);
+}
+
+}  // namespace
+
+Mesh loadObj(const std::filesystem::path& path) {
+  const ObjError error(path);
+  try {
+    std::string text = readWholeFile(path, error);
+    return loadObjText(text, error);
+  } catch (const std::bad_alloc&) {
+    error.fail("out of memory while loading (is the file too large?)");
+  } catch (const std::length_error&) {
+    error.fail("out of memory while loading (is the file too large?)");
+  }
+}
+
+}  // namespace softgpu
