@@ -24,6 +24,21 @@ template <class T> std::optional<T> parseNumber(std::string_view text) {
   return value;
 }
 
+/// "x,y,z" with three finite floats, or nullopt.
+std::optional<vec3> threeFloats(std::string_view text) {
+  float xyz[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',');
+    // The first two numbers end at a comma, the last at the end of the text.
+    if ((i == 2) != (comma == std::string_view::npos)) return std::nullopt;
+    const std::optional<float> value = parseNumber<float>(text.substr(0, comma));
+    if (!value || !std::isfinite(*value)) return std::nullopt;
+    xyz[i] = *value;
+    if (i < 2) text.remove_prefix(comma + 1);
+  }
+  return vec3{xyz[0], xyz[1], xyz[2]};
+}
+
 std::string numberText(double value) {
   std::string text = std::to_string(value);
   // to_string prints six decimals; the bounds we print read better without the trailing zeros.
@@ -58,31 +73,22 @@ int parseIntBetween(std::string_view text, int lo, int hi) {
 }
 
 vec3 parseVec3(std::string_view text) {
-  float xyz[3];
-  std::string_view rest = text;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = rest.find(',');
-    const bool last = i == 2;
-    if (last != (comma == std::string_view::npos)) fail("three finite numbers x,y,z", text);
-    const std::optional<float> value = parseNumber<float>(rest.substr(0, comma));
-    if (!value || !std::isfinite(*value)) fail("three finite numbers x,y,z", text);
-    xyz[i] = *value;
-    if (!last) rest.remove_prefix(comma + 1);
-  }
-  return {xyz[0], xyz[1], xyz[2]};
+  const std::optional<vec3> v = threeFloats(text);
+  if (!v) fail("three finite numbers x,y,z", text);
+  return *v;
 }
 
 vec3 parseColor(std::string_view text) {
-  const vec3 rgb = parseVec3(text);
-  for (float c : {rgb.x, rgb.y, rgb.z})
-    if (c < 0.0f || c > 1.0f) fail("three numbers r,g,b from 0 to 1", text);
-  return rgb;
+  const std::optional<vec3> rgb = threeFloats(text);
+  if (!rgb || rgb->x < 0.0f || rgb->x > 1.0f || rgb->y < 0.0f || rgb->y > 1.0f || rgb->z < 0.0f || rgb->z > 1.0f)
+    fail("three numbers r,g,b from 0 to 1", text);
+  return *rgb;
 }
 
 vec3 parseDirection(std::string_view text) {
-  const vec3 direction = parseVec3(text);
-  if (direction == vec3{0.0f}) fail("a non-zero direction x,y,z", text);
-  return direction;
+  const std::optional<vec3> direction = threeFloats(text);
+  if (!direction || *direction == vec3{0.0f}) fail("a non-zero direction x,y,z of finite numbers", text);
+  return *direction;
 }
 
 bool parseOnOff(std::string_view text) {

@@ -20,13 +20,15 @@ constexpr int kUsageError = 2;
 int main(int argc, char** argv) {
   CLI::App app{"softgpu: a software GPU pipeline on the CPU", "softgpu"};
   app.set_version_flag("--version", kVersion);
-  app.require_subcommand(1);
   softgpu::cli::RenderOptions renderOptions;
-  softgpu::cli::addRenderCommand(app, renderOptions);
+  const CLI::App& render = softgpu::cli::addRenderCommand(app, renderOptions);
   try {
     app.parse(argc, argv);
-    // One subcommand is required and render is the only one, so parsing succeeded for it.
-    return softgpu::cli::runRender(renderOptions);
+    if (render.parsed()) return softgpu::cli::runRender(renderOptions);
+    // Not CLI11's require_subcommand: with it, an unknown subcommand would be reported as a
+    // missing one instead of by its name.
+    std::cerr << "softgpu: a subcommand is required\n" << app.help();
+    return kUsageError;
   } catch (const CLI::ParseError& e) {
     // CLI11 prints --help and --version (exit code 0) and formats usage errors.
     return app.exit(e) == 0 ? 0 : kUsageError;

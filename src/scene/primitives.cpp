@@ -1,6 +1,7 @@
 // The simple built-in shapes: cube, UV sphere and plane, generated with face-accurate normals
 // and texture coordinates, counter-clockwise seen from outside (cross(b - a, c - a) points
 // along the normal). Scene layer, like the OBJ loader they stand in for.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -68,7 +69,8 @@ Mesh makeUvSphere(int slices, int stacks) {
     for (int column = 0; column <= slices; ++column) {
       // At a pole every column is the same point; its u is the middle of the slice below or
       // above, so each pole triangle samples the texture at its own longitude.
-      const double uColumn = pole ? column + 0.5 : column;
+      // (The pole vertex of the last column is used by no triangle; its u is kept in range.)
+      const double uColumn = pole ? std::min(column + 0.5, double(slices)) : column;
       // The last column repeats the first exactly (not via sin(2 pi) != 0), so the seam is shared.
       const double phi = 2.0 * std::numbers::pi * (column % slices) / slices;
       // Exact poles: sin(pi) is not 0 in floating point.

@@ -30,20 +30,6 @@ double signedVolume(const Mesh& mesh) {
   return volume;
 }
 
-// The generalized winding number of the surface around p (van Oosterom and Strackee's solid
-// angle per triangle): about 1 inside an outward-oriented closed surface, 0 outside.
-double windingNumber(const Mesh& mesh, const dvec3& p) {
-  double total = 0.0;
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const dvec3 a = dvec3(corner(mesh, t, 0)) - p, b = dvec3(corner(mesh, t, 1)) - p, c = dvec3(corner(mesh, t, 2)) - p;
-    const double la = length(a), lb = length(b), lc = length(c);
-    const double numerator = dot(a, cross(b, c));
-    const double denominator = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb;
-    total += 2.0 * std::atan2(numerator, denominator);
-  }
-  return total / (4.0 * std::numbers::pi);
-}
-
 // Edges keyed by their two end POSITIONS (not vertex indices), so that seams between vertices
 // with different normals or texcoords still count as shared; value = how many triangles use it.
 std::map<std::pair<std::tuple<float, float, float>, std::tuple<float, float, float>>, int> edgeUses(const Mesh& mesh) {
@@ -57,6 +43,20 @@ std::map<std::pair<std::tuple<float, float, float>, std::tuple<float, float, flo
   return uses;
 }
 
+// Every edge that two triangles share is walked once in each direction: the triangles on both
+// sides of it (also across patch seams) wind the same way round, none is flipped.
+void expectConsistentOrientation(const Mesh& mesh) {
+  std::map<std::pair<std::tuple<float, float, float>, std::tuple<float, float, float>>, int> directedUses;
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const vec3 p = corner(mesh, t, k), q = corner(mesh, t, (k + 1) % 3);
+      ++directedUses[{std::make_tuple(p.x, p.y, p.z), std::make_tuple(q.x, q.y, q.z)}];
+    }
+  for (const auto& [edge, uses] : directedUses) {
+    ASSERT_EQ(uses, 1) << "an edge walked twice in the same direction";
+  }
+}
+
 int countEdgesUsed(const Mesh& mesh, int times) {
   int count = 0;
   for (const auto& [edge, uses] : edgeUses(mesh)) count += uses == times;
@@ -66,7 +66,9 @@ int countEdgesUsed(const Mesh& mesh, int times) {
 void expectWellFormed(const Mesh& mesh) {
   ASSERT_EQ(mesh.indices.size() % 3, 0u);
   ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
-  if (!mesh.texcoords.empty()) ASSERT_EQ(mesh.texcoords.size(), mesh.positions.size());
+  if (!mesh.texcoords.empty()) {
+    ASSERT_EQ(mesh.texcoords.size(), mesh.positions.size());
+  }
   for (const std::uint32_t i : mesh.indices) ASSERT_LT(i, mesh.positions.size());
   for (const vec4& p : mesh.positions) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
@@ -145,16 +147,31 @@ TEST(SceneTeapot, EnclosesAPositiveVolume) {
   EXPECT_LT(volume, 40.0);
 }
 
-TEST(SceneTeapot, EveryTriangleFacesOutward) {
-  // A step along each triangle's normal leaves the solid (the winding number drops by about
-  // one); an inverted patch would make it rise. Checked at every triangle of a coarse teapot.
-  const Mesh mesh = makeTeapot(4);
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const dvec3 center = (dvec3(corner(mesh, t, 0)) + dvec3(corner(mesh, t, 1)) + dvec3(corner(mesh, t, 2))) / 3.0;
-    const dvec3 n = normalize(dvec3(faceNormal(mesh, t)));
-    constexpr double kStep = 0.01;
-    const double inside = windingNumber(mesh, center - n * kStep), outside = windingNumber(mesh, center + n * kStep);
-    ASSERT_GT(inside - outside, 0.5) << "triangle " << t << " inside " << inside << " outside " << outside;
+TEST(SceneTeapot, EveryPatchFacesOutward) {
+  // Two facts together rule out an inverted patch. (1) Across every seam and every inner edge
+  // the orientation is consistent. (2) In each part, at the vertex that lies farthest in a
+  // direction d (a support point, where the outward normal of a smooth surface is d), the
+  // normal never points against d, and it points along d for most of the six axis directions.
+  // With normals agreeing with the winding (checked above), the triangles then face outward.
+  const Mesh mesh = makeTeapot(12);
+  expectConsistentOrientation(mesh);
+  const vec3 directions[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const MeshGroup& part : mesh.groups) {
+    SCOPED_TRACE(part.name);
+    float alignment = 0.0f;
+    for (const vec3& d : directions) {
+      float farthest = -1e30f;
+      std::uint32_t support = 0;
+      for (std::size_t i = 3 * part.firstTriangle; i < 3 * (part.firstTriangle + part.triangleCount); ++i)
+        if (const float reach = dot(mesh.positions[mesh.indices[i]].xyz(), d); reach > farthest) {
+          farthest = reach;
+          support = mesh.indices[i];
+        }
+      // 0 where the support point is on an open border (the handle's ends, the bottom edge).
+      EXPECT_GT(dot(mesh.normals[support], d), -0.01f);
+      alignment += dot(mesh.normals[support], d);
+    }
+    EXPECT_GT(alignment, 4.0f);
   }
 }
 
@@ -171,12 +188,24 @@ TEST(SceneTeapot, PatchSeamsAreSharedExactly) {
 }
 
 TEST(SceneTeapot, PoleNormalsPointAlongTheAxis) {
-  const Mesh mesh = makeTeapot(8);
+  // Where a patch edge collapses to a point the cross product of the partial derivatives is
+  // zero; the normal must still be the limit one, straight up at the knob, down at the bottom.
+  const int n = 8;
+  const Mesh mesh = makeTeapot(n);
+  int knobTop = 0, bottomCenter = 0;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const vec4& p = mesh.positions[v];
-    if (p.x == 0.0f && p.z == 0.0f && p.y == 3.15f) EXPECT_GT(mesh.normals[v].y, 0.999f);
-    if (p.x == 0.0f && p.z == 0.0f && p.y == 0.0f) EXPECT_LT(mesh.normals[v].y, -0.999f);
+    if (p.x != 0.0f || p.z != 0.0f) continue;
+    if (p.y == 3.15f) {
+      ++knobTop;
+      EXPECT_GT(mesh.normals[v].y, 0.9999f);
+    } else if (p.y == 0.0f) {
+      ++bottomCenter;
+      EXPECT_LT(mesh.normals[v].y, -0.9999f);
+    }
   }
+  EXPECT_EQ(knobTop, 4 * (n + 1));  // one collapsed row of n + 1 vertices in each of 4 patches
+  EXPECT_EQ(bottomCenter, 4 * (n + 1));
 }
 
 TEST(SceneTeapot, RejectsBadTessellation) {
@@ -203,6 +232,7 @@ TEST(SceneCube, HasTwentyFourVerticesWithFaceNormals) {
   expectWindingFollowsNormals(mesh);
   for (std::size_t t = 0; t < 12; ++t)  // the face normal is exactly the vertex normal
     EXPECT_FLOAT_EQ(dot(normalize(faceNormal(mesh, t)), mesh.normals[mesh.indices[3 * t]]), 1.0f);
+  expectConsistentOrientation(mesh);
   EXPECT_NEAR(signedVolume(mesh), 1.0, 1e-6);
   EXPECT_EQ(countEdgesUsed(mesh, 2), 18);  // closed: 12 cube edges + 6 face diagonals, each twice
   EXPECT_EQ(countEdgesUsed(mesh, 1), 0);
@@ -220,6 +250,7 @@ TEST(SceneSphere, CountsNormalsAndWinding) {
     EXPECT_NEAR(length(p - mesh.normals[v]), 0.0f, 1e-6f);
   }
   expectWindingFollowsNormals(mesh);
+  expectConsistentOrientation(mesh);
   EXPECT_EQ(countEdgesUsed(mesh, 1), 0);  // closed, the texture seam included
   const double volume = signedVolume(mesh);
   EXPECT_GT(volume, 0.85 * 4.0 / 3.0 * std::numbers::pi);

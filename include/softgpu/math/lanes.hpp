@@ -6,7 +6,19 @@
 
 #include <cmath>
 #include <cstdint>
+// GCC 12's AVX-512 intrinsics fill unused operands with a deliberately self-initialized value
+// that -Wuninitialized reports wherever they are inlined, e.g. in every sqrt of a Lanes (GCC
+// bug 105593). The warning is located in the intrinsic headers, so silencing it around their
+// first inclusion removes only that false positive. Clang does not have the bug.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <experimental/simd>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <type_traits>
 
 namespace softgpu {

@@ -2,6 +2,7 @@
 #include "tile_backend.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "rasterizers.hpp"
 
@@ -13,10 +14,10 @@ void clearRect(Image& image, const Rect& r, const vec4& value) {
   const std::size_t bpp = bytesPerTexel(image.format());
   std::byte texel[16];
   encodeColor(image.format(), value, texel);
-  for (int y = r.y; y < r.y + r.height; ++y) {
-    std::byte* row = image.texel(r.x, y);
-    for (int x = 0; x < r.width; ++x) std::copy(texel, texel + bpp, row + x * bpp);
-  }
+  // Fill the first row texel by texel, then copy that row: one memcpy per row.
+  std::byte* first = image.texel(r.x, r.y);
+  for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
+  for (int y = r.y + 1; y < r.y + r.height; ++y) std::memcpy(image.texel(r.x, y), first, r.width * bpp);
 }
 
 }  // namespace
