@@ -32,3 +32,7 @@ if(CLI_TEST_SOURCES)
   add_dependencies(softgpu_cli_tests softgpu_cli)
   gtest_discover_tests(softgpu_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# A user's program finds the installed library with find_package(softgpu).
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_find_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
