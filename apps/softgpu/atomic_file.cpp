@@ -14,8 +14,12 @@
 namespace softgpu::cli {
 namespace {
 
-[[noreturn]] void throwErrno(const std::string& what, const std::filesystem::path& path, int error) {
-  throw std::runtime_error(what + " " + path.string() + ": " + std::strerror(error));
+/// "cannot write TARGET (STEP TEMP): strerror", naming the file the user asked for first. The
+/// caller passes errno straight in: no argument allocates, so nothing can change it first.
+[[noreturn]] void throwErrno(int error, const std::filesystem::path& target, const char* step,
+                             const std::filesystem::path& temp) {
+  throw std::runtime_error("cannot write " + target.string() + " (" + step + " " + temp.string() +
+                           "): " + std::strerror(error));
 }
 
 }  // namespace
@@ -25,7 +29,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
           ("." + target_.filename().string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
   // O_EXCL: never write through a file (or a symlink) someone else put at the temporary path.
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd_ < 0) throwErrno("cannot create", temp_, errno);
+  if (fd_ < 0) throwErrno(errno, target_, "creating", temp_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -38,7 +42,7 @@ void AtomicFile::write(std::span<const std::byte> bytes) {
     const ssize_t written = ::write(fd_, bytes.data(), bytes.size());
     if (written < 0) {
       if (errno == EINTR) continue;
-      throwErrno("cannot write", temp_, errno);
+      throwErrno(errno, target_, "writing", temp_);
     }
     bytes = bytes.subspan(static_cast<std::size_t>(written));
   }
@@ -46,11 +50,10 @@ void AtomicFile::write(std::span<const std::byte> bytes) {
 
 void AtomicFile::commit() {
   // Without the fsync a crash soon after the rename could leave an empty file at the target.
-  if (::fsync(fd_) != 0) throwErrno("cannot write", temp_, errno);
+  if (::fsync(fd_) != 0) throwErrno(errno, target_, "flushing", temp_);
   const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) throwErrno("cannot write", temp_, errno);
-  if (::rename(temp_.c_str(), target_.c_str()) != 0)
-    throwErrno("cannot rename " + temp_.string() + " to", target_, errno);
+  if (::close(fd) != 0) throwErrno(errno, target_, "closing", temp_);
+  if (::rename(temp_.c_str(), target_.c_str()) != 0) throwErrno(errno, target_, "renaming", temp_);
   committed_ = true;
 }
 

@@ -15,9 +15,7 @@ constexpr const char* kVersion = "softgpu 0.1.0";
 constexpr int kRuntimeError = 1;
 constexpr int kUsageError = 2;
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"softgpu: a software GPU pipeline on the CPU", "softgpu"};
   app.set_version_flag("--version", kVersion);
   softgpu::cli::RenderOptions renderOptions;
@@ -25,13 +23,22 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (render.parsed()) return softgpu::cli::runRender(renderOptions);
-    // Not CLI11's require_subcommand: with it, an unknown subcommand would be reported as a
-    // missing one instead of by its name.
-    std::cerr << "softgpu: a subcommand is required\n" << app.help();
-    return kUsageError;
   } catch (const CLI::ParseError& e) {
-    // CLI11 prints --help and --version (exit code 0) and formats usage errors.
+    // CLI11 prints --help and --version (its exit code 0) and formats usage errors, also those
+    // runRender finds once the model is loaded.
     return app.exit(e) == 0 ? 0 : kUsageError;
+  }
+  // Not CLI11's require_subcommand: with it, an unknown subcommand would be reported as a
+  // missing one instead of by its name.
+  std::cerr << "softgpu: a subcommand is required\n" << app.help();
+  return kUsageError;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return runCommandLine(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "softgpu: error: " << e.what() << '\n';
     return kRuntimeError;

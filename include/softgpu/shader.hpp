@@ -11,7 +11,7 @@
 //   };
 //
 // Optional static members: `writesDepth` and `mayDiscard` (bool, default false: they decide
-// between early and late depth testing) and `interpolation` (a std::array<Interpolation, K>
+// between early and late depth testing), `colorOutputs` (int, default 1) and `interpolation` (a std::array<Interpolation, K>
 // giving the qualifier of the first K floats of Varyings; the rest are perspective-correct).
 #pragma once
 
@@ -57,10 +57,13 @@ template <class F, class V> struct FragmentInput {
   std::uint32_t primitiveId = 0;
 };
 
-/// What a fragment shader writes: one color per attachment, optionally depth (only read
-/// when the shader declares writesDepth), and which lanes it discards.
-template <class F> struct FragmentOutput {
-  std::array<vec4T<F>, kMaxColorAttachments> color{};
+/// What a fragment shader writes: `Colors` colors (one per attachment from attachment 0),
+/// optionally depth (only read when the shader declares writesDepth), and which lanes it
+/// discards. A shader writing several attachments declares `static constexpr int
+/// colorOutputs = N` and takes FragmentOutput<F, N>.
+template <class F, int Colors = 1> struct FragmentOutput {
+  static_assert(Colors >= 1 && Colors <= kMaxColorAttachments);
+  std::array<vec4T<F>, Colors> color{};
   F depth{};
   Mask<F> discarded{};
 
@@ -77,6 +80,10 @@ namespace detail {
 template <class S> constexpr bool shaderWritesDepth() {
   if constexpr (requires { S::writesDepth; }) return S::writesDepth;
   return false;
+}
+template <class S> constexpr int shaderColorOutputs() {
+  if constexpr (requires { S::colorOutputs; }) return S::colorOutputs;
+  return 1;
 }
 template <class S> constexpr bool shaderMayDiscard() {
   if constexpr (requires { S::mayDiscard; }) return S::mayDiscard;

@@ -9,11 +9,14 @@
 //   agree, with and without the depth test (the depth scenes are flat layers at distinct
 //   depths, so the visible triangle is never a matter of rounding).
 // - Real meshes, projected once on the CPU: vertices are arbitrary floats, and the two
-//   compute window coordinates with different float operations (llvmpipe multiplies by 1/w
-//   and may fuse), so a vertex within an ulp of a 1/512 px snap tie can snap to the other
-//   side, and depth interpolation differs in its last bits where surfaces meet or overlap
-//   almost coplanarly. Those touch isolated pixels; at least 99.9% of the pixels that either
-//   image covers must agree.
+//   renderers derive window positions and depth planes with different float operations.
+//   Observed (spot, 640x480: 2 of 36,668 covered pixels): at a silhouette fold, two adjacent
+//   triangles overlap by a sliver and the pixel center lies in both after the 1/256 px snap;
+//   the depth plane through the snapped vertices puts one in front (softgpu's pick), the
+//   unsnapped positions the other (llvmpipe's pick, so its plane apparently comes from the
+//   unsnapped float positions). Vertices within an ulp of a 1/512 px snap tie can also snap
+//   apart. Such pixels are isolated: at least 99.9% of the pixels that either image covers
+//   must agree.
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
@@ -142,29 +145,6 @@ void expectIdsAgree(const std::string& label, const std::vector<std::uint32_t>& 
 
 // --- (a), (b): generated scenes on the 1/256 px grid, exact agreement --------------------
 
-struct SceneCase {
-  std::string name;
-  TriangleScene scene;
-};
-
-std::vector<SceneCase> generatedScenes(int w, int h, std::uint32_t seed) {
-  // The grid reaches W/8 beyond every border, so shared edges cross the viewport's edges too.
-  const PixelRect overhang{-w / 8.0, -h / 8.0, w * 9 / 8.0, h * 9 / 8.0};
-  std::vector<SceneCase> cases = {
-      {"random", randomTriangles(w, h, 400, seed)},
-      {"grid", jitteredGridMesh(w, h, overhang, 24, 20, seed)},
-      {"fans", fans(w, h, 6, 40, seed)},
-      {"tiny", tinyTriangles(w, h, 3000, seed)},
-      {"slivers", slivers(w, h, 300, seed)},
-      {"centers", pixelCenterTriangles(w, h, 1500, seed)},
-      {"halfpix", pixelCenterTriangles(w, h, 1500, seed, true)},
-  };
-  const std::size_t plain = cases.size();
-  for (std::size_t i = 0; i < plain; ++i)  // the same projected triangles, divided by varied w
-    cases.push_back({cases[i].name + "_w", withRandomW(cases[i].scene, seed + 1)});
-  return cases;
-}
-
 struct Size {
   int width, height, margin;
 };
@@ -173,7 +153,7 @@ class GeneratedScenes : public ::testing::TestWithParam<Size> {};
 
 TEST_P(GeneratedScenes, EveryPixelAgreesWithoutDepthTest) {
   const Size size = GetParam();
-  for (const SceneCase& c : generatedScenes(size.width, size.height, 31337)) {
+  for (const NamedScene& c : sceneCatalog(size.width, size.height, 31337)) {
     SCOPED_TRACE(c.name);
     const TriangleScene& s = c.scene;
     // Exact agreement needs llvmpipe to draw every triangle unclipped.
@@ -191,7 +171,7 @@ TEST_P(GeneratedScenes, EveryPixelAgreesWithoutDepthTest) {
 
 TEST_P(GeneratedScenes, EveryPixelAgreesWithDepthTestAtRandomDepths) {
   const Size size = GetParam();
-  for (const SceneCase& c : generatedScenes(size.width, size.height, 4242)) {
+  for (const NamedScene& c : sceneCatalog(size.width, size.height, 4242)) {
     SCOPED_TRACE(c.name);
     const TriangleScene s = withFlatRandomDepths(c.scene, 7);
     ASSERT_EQ(LlvmpipeReference::trianglesClippedByCanvas(s.clipPositions, s.indices, size.width, size.height,

@@ -25,8 +25,9 @@ constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec4 clipPosition;
 void main() { gl_Position = clipPosition; })";
 
-// gl_PrimitiveID counts the triangles of the draw from 0 (GLSL 4.60 section 7.1.5), so with
-// one indexed draw it is the triangle index. R = bits 16..23, as softgpu's id shading.
+// gl_PrimitiveID counts the triangles of the draw from 0 (GLSL 4.60, "Fragment Shader Special
+// Variables"; no geometry shader renumbers them), so in one indexed draw it is the triangle
+// index. R = bits 16..23, as softgpu's id shading writes them.
 constexpr const char* kIdFragmentShader = R"(#version 330 core
 out vec4 color;
 void main() {
@@ -50,8 +51,10 @@ struct CanvasMapping {
   // With the viewport covering the whole canvas, window x = (x/w + 1) * Wc/2. The viewport's
   // pixel X must land on canvas pixel X + margin, i.e. (x'/w + 1) * Wc/2 = (x/w + 1) * W/2 +
   // margin, which solves to x' = x * W/Wc: a pure scale, with z and w untouched (so depth and
-  // near/far clipping are unchanged). The product is taken in double and rounded once; it is
-  // exact when W/Wc is a power of two. Mirroring negates y, which is always exact.
+  // near/far clipping are unchanged). The product is taken in double, then rounded to float;
+  // it is exact when W/Wc is a power of two. Mirroring negates y, which is always exact.
+  // (glViewport(margin, margin, W, H) would need no scale, but llvmpipe clips primitives to
+  // the viewport, nothing is drawn outside it, and that clipping is what the margin avoids.)
   ClipPosition toCanvas(const ClipPosition& p) const {
     const double sx = static_cast<double>(width) / canvasWidth();
     const double sy = static_cast<double>(height) / canvasHeight();

@@ -130,7 +130,8 @@ TEST(LlvmpipeReference, RunsOnLlvmpipe) {
 }
 
 TEST(LlvmpipeReference, FullScreenPairCoversEveryPixelExactlyOnce) {
-  const std::vector<std::array<float, 4>> corners = {{-1, -1, 0.5f, 1}, {1, -1, 0.5f, 1}, {1, 1, 0.5f, 1}, {-1, 1, 0.5f, 1}};
+  const std::vector<std::array<float, 4>> corners = {
+      {-1, -1, 0.5f, 1}, {1, -1, 0.5f, 1}, {1, 1, 0.5f, 1}, {-1, 1, 0.5f, 1}};
   const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 2, 3};
   for (const auto& [w, h] : {std::pair{64, 64}, std::pair{37, 23}}) {
     for (bool mirror : {true, false}) {
@@ -285,32 +286,12 @@ TEST(LlvmpipeReference, RejectsBadArguments) {
 
 // The generated scenes, rendered with a margin that holds them, against the exact model: this
 // checks the oracle (fill rule, snap, crop, ids beyond 8 bits) and the generators' exactness.
-struct GeneratedScene {
-  const char* name;
-  TriangleScene scene;
-};
-
-std::vector<GeneratedScene> generatedScenes(int w, int h, std::uint32_t seed) {
-  const PixelRect overhang{-w / 8.0, -h / 8.0, w * 9 / 8.0, h * 9 / 8.0};
-  return {
-      {"random", randomTriangles(w, h, 400, seed)},
-      {"grid", jitteredGridMesh(w, h, overhang, 24, 20, seed)},
-      {"fans", fans(w, h, 6, 40, seed)},
-      {"tiny", tinyTriangles(w, h, 3000, seed)},
-      {"slivers", slivers(w, h, 300, seed)},
-      {"centers", pixelCenterTriangles(w, h, 1500, seed)},
-      {"halfpix", pixelCenterTriangles(w, h, 1500, seed, true)},
-      {"random, random w", withRandomW(randomTriangles(w, h, 400, seed + 1), seed)},
-      {"grid, random w", withRandomW(jitteredGridMesh(w, h, overhang, 24, 20, seed + 1), seed)},
-  };
-}
-
 class GeneratedScenesMatchTheExactModel : public ::testing::TestWithParam<std::pair<int, int>> {};
 
 TEST_P(GeneratedScenesMatchTheExactModel, WithoutAndWithDepthTest) {
   const auto [w, h] = GetParam();
   const int margin = 128;  // > max(W, H) / 4: every generated vertex lies inside the canvas
-  for (const GeneratedScene& g : generatedScenes(w, h, 2024)) {
+  for (const NamedScene& g : sceneCatalog(w, h, 2024)) {
     SCOPED_TRACE(g.name);
     const TriangleScene& s = g.scene;
     ASSERT_EQ(LlvmpipeReference::trianglesClippedByCanvas(s.clipPositions, s.indices, w, h, margin), 0u);
@@ -361,7 +342,7 @@ TEST(RandomTriangles, SameSeedSameSceneOtherSeedOtherScene) {
   auto same = [](const TriangleScene& a, const TriangleScene& b) {
     return a.clipPositions == b.clipPositions && a.indices == b.indices;
   };
-  const auto a = generatedScenes(256, 256, 11), b = generatedScenes(256, 256, 11), c = generatedScenes(256, 256, 12);
+  const auto a = sceneCatalog(256, 256, 11), b = sceneCatalog(256, 256, 11), c = sceneCatalog(256, 256, 12);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_TRUE(same(a[i].scene, b[i].scene)) << a[i].name;
     EXPECT_FALSE(same(a[i].scene, c[i].scene)) << a[i].name;

@@ -315,4 +315,21 @@ TriangleScene withFlatRandomDepths(const TriangleScene& scene, std::uint32_t see
   return out;
 }
 
+std::vector<NamedScene> sceneCatalog(int width, int height, std::uint32_t seed) {
+  const PixelRect overhang{-width / 8.0, -height / 8.0, width * 9 / 8.0, height * 9 / 8.0};
+  std::vector<NamedScene> scenes = {
+      {"random", randomTriangles(width, height, 400, seed)},
+      {"grid", jitteredGridMesh(width, height, overhang, 24, 20, seed)},
+      {"fans", fans(width, height, 6, 40, seed)},
+      {"tiny", tinyTriangles(width, height, 3000, seed)},
+      {"slivers", slivers(width, height, 300, seed)},
+      {"centers", pixelCenterTriangles(width, height, 1500, seed)},
+      {"halfpix", pixelCenterTriangles(width, height, 1500, seed, true)},
+  };
+  const std::size_t kinds = scenes.size();
+  for (std::size_t i = 0; i < kinds; ++i)
+    scenes.push_back({scenes[i].name + "_w", withRandomW(scenes[i].scene, seed + 1)});
+  return scenes;
+}
+
 }  // namespace softgpu::oracle

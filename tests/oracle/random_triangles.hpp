@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace softgpu::oracle {
@@ -77,5 +78,15 @@ TriangleScene withRandomW(const TriangleScene& scene, std::uint32_t seed);
 /// random permutation of (k + 1) / (n + 1), so any depth-tested image is unambiguous
 /// (z = depth * w, keeping each vertex's w).
 TriangleScene withFlatRandomDepths(const TriangleScene& scene, std::uint32_t seed);
+
+struct NamedScene {
+  std::string name;
+  TriangleScene scene;
+};
+
+/// One scene of each kind above for a W x H viewport (the grid reaching W/8 and H/8 beyond
+/// every border), then each again through withRandomW (named "<kind>_w"): the set the
+/// oracle's self-test and the differential tests both run.
+std::vector<NamedScene> sceneCatalog(int width, int height, std::uint32_t seed);
 
 }  // namespace softgpu::oracle

@@ -142,7 +142,8 @@ TEST(MathCamera, PixelRayTopLeftPixelLooksUpAndLeft) {
 
 TEST(MathCamera, FloatPixelRay) {
   const mat4 view = lookAt(vec3(0, 0, 5), vec3(0, 0, 0), vec3(0, 1, 0));
-  const Ray ray = pixelRay(320.0f, 240.0f, view, perspectiveReverseZInfinite(0.9f, 4.0f / 3.0f, 0.1f), vec4(0, 0, 640, 480));
+  const mat4 proj = perspectiveReverseZInfinite(0.9f, 4.0f / 3.0f, 0.1f);
+  const Ray ray = pixelRay(320.0f, 240.0f, view, proj, vec4(0, 0, 640, 480));
   EXPECT_NEAR(ray.origin.z, 4.9f, 1e-5f);
   EXPECT_NEAR(ray.direction.z, -1.0f, 1e-6f);
 }

@@ -130,8 +130,10 @@ TEST(MathTransform, InverseOfACompositionReversesTheOrder) {
 }
 
 TEST(MathTransform, FloatOverloadsAgreeWithDouble) {
-  const mat4 f = translate(vec3(1, 2, 3)) * rotate(0.5f, vec3(0, 1, 1)) * rotateEuler(vec3(0.1f, 0.2f, 0.3f), EulerOrder::YZX);
-  const dmat4 d = translate(dvec3(1, 2, 3)) * rotate(0.5, dvec3(0, 1, 1)) * rotateEuler(dvec3(0.1, 0.2, 0.3), EulerOrder::YZX);
+  const mat4 f = translate(vec3(1, 2, 3)) * rotate(0.5f, vec3(0, 1, 1)) *
+                 rotateEuler(vec3(0.1f, 0.2f, 0.3f), EulerOrder::YZX) * shear(0.1f, 0.f, 0.f, 0.2f, 0.f, 0.f);
+  const dmat4 d = translate(dvec3(1, 2, 3)) * rotate(0.5, dvec3(0, 1, 1)) *
+                  rotateEuler(dvec3(0.1, 0.2, 0.3), EulerOrder::YZX) * shear(0.1, 0., 0., 0.2, 0., 0.);
   expectNear(dmat4(f), d, 1e-6);  // float rounding of values of order 1
 }
 

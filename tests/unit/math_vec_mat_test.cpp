@@ -119,7 +119,8 @@ void expectLaneEq(const vec3& simd, const vec3& scalar, int lane) {
 }
 void expectLaneEq(const mat4& simd, const mat4& scalar, int lane) {
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(simd(r, c), scalar(r, c), kLaneTol) << "lane " << lane << " at " << r << "," << c;
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(simd(r, c), scalar(r, c), kLaneTol) << "lane " << lane << " at " << r << ", " << c;
 }
 
 vec3 laneVectorA(int i) { return {1.0f + i, 2.0f - 0.5f * i, 0.25f * i - 1.0f}; }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "softgpu/scene/obj_loader.hpp"
@@ -203,12 +204,12 @@ TEST(SceneObj, TruncatedLinesAreLoadErrors) {
 
 TEST(SceneObj, FaceWithTooManyCornersIsALoadError) {
   // tinyobjloader counts a face's corners in 8 bits; a larger face must not wrap around.
-  std::string text;
-  for (int i = 0; i < 300; ++i) text += "v " + std::to_string(std::cos(i * 0.02)) + " " + std::to_string(std::sin(i * 0.02)) + " 0\n";
-  text += "f";
-  for (int i = 1; i <= 300; ++i) text += " " + std::to_string(i);
-  text += "\n";
-  expectLoadError(writeFile("huge_face.obj", text), "300 corners");
+  std::ostringstream text;
+  for (int i = 0; i < 300; ++i) text << "v " << std::cos(i * 0.02) << ' ' << std::sin(i * 0.02) << " 0\n";
+  text << 'f';
+  for (int i = 1; i <= 300; ++i) text << ' ' << i;
+  text << '\n';
+  expectLoadError(writeFile("huge_face.obj", text.str()), "300 corners");
 }
 
 TEST(SceneObj, WeirdButValidInputDoesNotCrash) {

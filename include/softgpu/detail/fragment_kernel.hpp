@@ -3,8 +3,10 @@
 // on one batch of 2x2 quads packed into SIMD lanes.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cstring>
 
 #include "softgpu/detail/depth_compare.hpp"
 #include "softgpu/detail/draw_context.hpp"
@@ -32,16 +34,40 @@ struct LaneLayout {
   }
 };
 
+inline LaneMask compareDepthLanes(CompareOp op, const Lanes& fragment, const Lanes& stored) {
+  switch (op) {
+    case CompareOp::Never: return LaneMask(false);
+    case CompareOp::Less: return fragment < stored;
+    case CompareOp::Equal: return fragment == stored;
+    case CompareOp::LessOrEqual: return fragment <= stored;
+    case CompareOp::Greater: return fragment > stored;
+    case CompareOp::NotEqual: return fragment != stored;
+    case CompareOp::GreaterOrEqual: return fragment >= stored;
+    case CompareOp::Always: return LaneMask(true);
+  }
+  return LaneMask(false);
+}
+
 /// Depth test (and write, when it passes and writing is on) of the live lanes against the
-/// depth attachment; returns the lanes that passed.
+/// depth attachment; returns the lanes that passed. D32F runs lane-parallel; D16 compares
+/// at its own precision (Vulkan: depth is converted to the attachment format first).
 inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const LaneLayout& layout,
                                const Lanes& depth, LaneMask live) {
   if (!state.testEnable || depthImage == nullptr) return live;
+  if (depthImage->format() == Format::D32_FLOAT) {
+    alignas(64) float stored[kLaneCount];
+    for (int lane = 0; lane < kLaneCount; ++lane)
+      stored[lane] = live[lane] ? *reinterpret_cast<const float*>(depthImage->texel(layout.x[lane], layout.y[lane])) : 0.0f;
+    live = live && compareDepthLanes(state.compareOp, depth, Lanes(stored, stdx::vector_aligned));
+    if (state.writeEnable)
+      for (int lane = 0; lane < kLaneCount; ++lane)
+        if (live[lane]) *reinterpret_cast<float*>(depthImage->texel(layout.x[lane], layout.y[lane])) = depth[lane];
+    return live;
+  }
   const Format format = depthImage->format();
   for (int lane = 0; lane < kLaneCount; ++lane) {
     if (!live[lane]) continue;
     std::byte* texel = depthImage->texel(layout.x[lane], layout.y[lane]);
-    // Compare at the attachment's precision (Vulkan: depth is converted to the format first).
     std::byte quantized[4];
     encodeDepth(format, depth[lane], quantized);
     const float fragment = decodeDepth(format, quantized);
@@ -54,14 +80,31 @@ inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const
   return live;
 }
 
-inline void writeColorLanes(const AttachmentSet& attachments, const PipelineState& state,
-                            const std::array<vec4T<Lanes>, kMaxColorAttachments>& colors,
-                            const LaneLayout& layout, const LaneMask& live) {
-  for (int a = 0; a < attachments.colorCount; ++a) {
+/// UNORM conversion of lanes as encodeColor does it: NaN and negatives to 0, round to
+/// nearest even.
+inline LaneInts unorm8Lanes(const Lanes& v) {
+  const Lanes clamped = min(select(v > 0.0f, v, Lanes(0.0f)), Lanes(1.0f));
+  return stdx::static_simd_cast<LaneInts>(stdx::nearbyint(clamped * 255.0f));
+}
+
+template <std::size_t Colors>
+void writeColorLanes(const AttachmentSet& attachments, const PipelineState& state,
+                     const std::array<vec4T<Lanes>, Colors>& colors, const LaneLayout& layout, const LaneMask& live) {
+  const int count = std::min(attachments.colorCount, static_cast<int>(Colors));
+  for (int a = 0; a < count; ++a) {
     Image* image = attachments.color[a];
     const std::uint8_t mask = state.colorWriteMask[a];
     if (image == nullptr || mask == 0) continue;
     const vec4T<Lanes>& c = colors[a];
+    if (image->format() == Format::RGBA8_UNORM && mask == RGBA) {
+      const LaneInts packed = unorm8Lanes(c.x) | (unorm8Lanes(c.y) << 8) | (unorm8Lanes(c.z) << 16) | (unorm8Lanes(c.w) << 24);
+      for (int lane = 0; lane < kLaneCount; ++lane)
+        if (live[lane]) {
+          const std::uint32_t texel = static_cast<std::uint32_t>(packed[lane]);
+          std::memcpy(image->texel(layout.x[lane], layout.y[lane]), &texel, 4);
+        }
+      continue;
+    }
     for (int lane = 0; lane < kLaneCount; ++lane) {
       if (!live[lane]) continue;
       std::byte* texel = image->texel(layout.x[lane], layout.y[lane]);
@@ -130,7 +173,7 @@ void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const A
   in.frontFacing = prim.frontFacing;
   in.primitiveId = prim.primitiveId;
 
-  FragmentOutput<Lanes> out{};
+  FragmentOutput<Lanes, shaderColorOutputs<S>()> out{};
   out.depth = depth;
   shader.fragment(in, out);
   counters.fragmentsShaded += static_cast<std::uint64_t>(stdx::popcount(live));

@@ -79,8 +79,8 @@ RayT<F> pixelRay(F px, F py, const mat4T<F>& view, const mat4T<F>& proj, const v
   const D lo = range == ClipDepthRange::MinusOneToOne ? D(-1) : D(0);
   const vec3T<D> ndcMid = detail::windowToNdc(vec3T<D>(D(px), D(py), D(0.5)), vec4T<D>(viewport), range, D(0), D(1));
 
-  // The middle of the depth range is a finite point for every projection above, even when one
-  // end lies at infinity. The sign of d(depth)/d(-z) there, by the quotient rule on
+  // The middle of the depth range is a finite point for every projection in projection.hpp,
+  // even when one end lies at infinity. The sign of d(depth)/d(-z) there, by the quotient rule on
   // (row2 . p) / (row3 . p), says whether depth grows into the scene.
   const vec4T<D> mid(detail::dehomogenize(inverse(projD) * vec4T<D>(ndcMid, D(1))), D(1));
   const vec4T<D> row2(projD(2, 0), projD(2, 1), projD(2, 2), projD(2, 3));
