@@ -25,8 +25,12 @@ namespace {
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-  temp_ = target_.parent_path() /
-          ("." + target_.filename().string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  // Built by appending: g++ 12 warns falsely (-Wrestrict, GCC bug 105329) on "." + std::string&&.
+  std::string name = ".";
+  name += target_.filename().string();
+  name += ".tmp.";
+  name += std::to_string(static_cast<long>(::getpid()));
+  temp_ = target_.parent_path() / name;
   // O_EXCL: never write through a file (or a symlink) someone else put at the temporary path.
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd_ < 0) throwErrno(errno, target_, "creating", temp_);

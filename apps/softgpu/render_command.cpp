@@ -47,17 +47,16 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
 
-template <class Names> std::string joined(const Names& names) {
+template <class Names> std::string joined(const Names& names, std::string_view separator) {
   std::string list;
-  for (std::string_view name : names) list += (list.empty() ? "" : "|") + std::string(name);
+  for (std::string_view name : names) {
+    if (!list.empty()) list += separator;
+    list += name;
+  }
   return list;
 }
 
-std::string builtinNameList() {
-  std::string list;
-  for (std::string_view name : builtinModelNames()) list += (list.empty() ? "" : ", ") + std::string(name);
-  return list;
-}
+std::string builtinNameList() { return joined(builtinModelNames(), ", "); }
 
 std::string text(float value) {
   std::ostringstream out;
@@ -108,7 +107,8 @@ Camera resolveCamera(const RenderOptions& o, const Mesh& mesh) {
   if (o.zFar) camera.zFar = *o.zFar;
 
   if (!(camera.zNear > 0.0f))
-    throw CLI::ValidationError("--near", "the model has no extent, so the default near plane is 0: give --near and --far");
+    throw CLI::ValidationError("--near",
+                               "the model has no extent, so the default near plane is 0: give --near and --far");
   if (!(camera.zFar > camera.zNear)) {
     // Name the option the user gave: the other plane is the model's default.
     throw CLI::ValidationError(o.zFar ? "--far" : "--near", "the far plane " + text(camera.zFar) +
@@ -118,7 +118,10 @@ Camera resolveCamera(const RenderOptions& o, const Mesh& mesh) {
   const vec3 view = camera.target - camera.eye;
   if (view == vec3{0.0f})
     throw CLI::ValidationError(o.eye ? "--eye" : "--target", "the eye " + text(camera.eye) + " is at the target");
-  if (cross(view, camera.up) == vec3{0.0f})
+  // lookAt needs a side vector cross(view, up); below this sine of the angle between the two
+  // it is mostly float rounding, and the picture would turn arbitrarily.
+  constexpr float kMinSine = 1e-5f;
+  if (!(length(cross(normalize(view), normalize(camera.up))) > kMinSine))
     throw CLI::ValidationError("--up", "the up direction " + text(camera.up) + " is parallel to the view direction " +
                                            text(view));
   return camera;
@@ -172,7 +175,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   cmd.add_option("-o,--output", o.output, "output PNG (default: MODEL's name with .png, in the current directory)")
       ->type_name("FILE");
   addParsedOption(cmd, "--size", o.size, parseSize, "WxH",
-                  "image size (default " + std::to_string(defaults.width) + "x" + std::to_string(defaults.height) + ")");
+                  "image size (default " + std::to_string(defaults.width) + "x" + std::to_string(defaults.height) +
+                      ")");
 
   // Without camera options the camera frames the model; each one replaces just its part.
   const std::vector<CLI::Option*> camera{
@@ -196,14 +200,14 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   for (const Choice<ShadingMode>& choice : shadingChoices()) shadingNames.push_back(choice.name);
   addParsedOption(
       cmd, "--shading", o.settings.shading,
-      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(shadingNames),
+      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(shadingNames, "|"),
       "shading mode (default " + std::string(shadingModeName(defaults.shading)) +
           "); id writes triangle index + 1 as 24-bit RGB, depth a gray preview");
   std::vector<std::string_view> cullNames;
   for (const Choice<CullMode>& choice : kCullChoices) cullNames.push_back(choice.name);
   addParsedOption(
       cmd, "--cull", o.settings.cull,
-      [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(cullNames),
+      [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(cullNames, "|"),
       "faces to discard (default none)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",

@@ -13,6 +13,14 @@ std::string milliseconds(double ms) {
   return text;
 }
 
+std::string quoted(std::string_view text) {
+  // Appending, not "\"" + std::string: g++ 12 warns falsely on that (-Wrestrict, GCC bug 105329).
+  std::string json = "\"";
+  json += text;
+  json += '"';
+  return json;
+}
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
@@ -40,7 +48,7 @@ std::string formatStatsJson(const StatsReport& r) {
   field("height", std::to_string(r.height));
   field("triangles", std::to_string(r.triangles));
   field("threads", std::to_string(r.threads));
-  field("shading", "\"" + std::string(r.shading) + "\"");
+  field("shading", quoted(r.shading));
   field("vertices_in", std::to_string(s.verticesIn));
   field("vertex_shader_invocations", std::to_string(s.vertexShaderInvocations));
   field("primitives_in", std::to_string(s.primitivesIn));

@@ -44,7 +44,8 @@ void validateTarget(const RenderTarget& t, int& width, int& height) {
 
 }  // namespace
 
-Executor::Executor(int threads, int tileSize) : pool_(threads), tileSize_(tileSize) {
+Executor::Executor(int threads, int tileSize)
+    : pool_(threads), tileSize_(tileSize), arenas_(std::make_unique<FrameArena[]>(pool_.size())) {
   countersByWorker_.resize(pool_.size());
 }
 
@@ -64,7 +65,6 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
     if (const auto* begin = std::get_if<command::BeginRendering>(&c)) {
       validateTarget(begin->target, width, height);
       pass = begin;
-      arena_.reset();
       bins_.configure(width, height, tileSize_);
     } else if (std::holds_alternative<command::EndRendering>(c)) {
       runBackend(*pass, drawStatistics);
@@ -79,7 +79,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
     } else if (const auto* ib = std::get_if<command::BindIndexBuffer>(&c)) {
       indices = {ib->buffer->data() + ib->offset, ib->buffer->size() - ib->offset, ib->type};
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
-      auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
+      auto* context = new (arenas_[0].allocate<DrawContext>()) DrawContext;
       context->state = &pipeline->state();
       context->kernels = &pipeline->kernels();
       context->shader = uniforms;
@@ -90,7 +90,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       input.fetch.streams = streams;
       input.params = *draw;
       input.indices = indices;
-      FrontendTarget target{arena_, bins_, width, height};
+      FrontendTarget target{std::span(arenas_.get(), pool_.size()), bins_, pool_, width, height};
       runDrawFrontend(input, target, drawStatistics[drawIndex]);
       ++drawIndex;
     }
@@ -112,8 +112,7 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
       counters[d] = {};
     }
   }
-  arena_.reset();
-  bins_.clear();
+  for (int w = 0; w < pool_.size(); ++w) arenas_[w].reset();
 }
 
 }  // namespace softgpu::detail

@@ -2,6 +2,7 @@
 // the backend (per tile, in parallel), and collects each draw's statistics.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "frame_arena.hpp"
@@ -25,7 +26,7 @@ class Executor {
 
   ThreadPool pool_;
   int tileSize_;
-  FrameArena arena_;
+  std::unique_ptr<FrameArena[]> arenas_;  ///< one per worker; arena 0 is the submitting thread's
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
 };

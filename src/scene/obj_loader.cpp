@@ -11,8 +11,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cerrno>
 #include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <istream>
@@ -32,9 +32,10 @@ namespace fs = std::filesystem;
 // tinyobjloader stores a face's corner count in an unsigned char.
 constexpr std::size_t kMaxFaceCorners = 255;
 
-class ObjError {
+// Throws LoadError with messages that start with the file's path.
+class ErrorReporter {
  public:
-  explicit ObjError(const fs::path& path) : prefix_(path.string() + ": ") {}
+  explicit ErrorReporter(const fs::path& path) : prefix_(path.string() + ": ") {}
   [[noreturn]] void fail(const std::string& what) const { throw LoadError(prefix_ + what); }
   [[noreturn]] void failAtLine(std::size_t line, const std::string& what) const {
     fail("line " + std::to_string(line) + ": " + what);
@@ -44,7 +45,7 @@ class ObjError {
   std::string prefix_;
 };
 
-std::string readWholeFile(const fs::path& path, const ObjError& error) {
+std::string readWholeFile(const fs::path& path, const ErrorReporter& error) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) error.fail("no such file");
@@ -94,22 +95,24 @@ std::vector<std::string_view> splitTokens(std::string_view s) {
   return tokens;
 }
 
-// The whole token must be a number. Out-of-range values become +-inf or 0 as strtof (lpref) has it.
+// The whole token must be a number. A value outside float's range becomes +-inf or +-0, as
+// strtof (lpref) makes it; from_chars would refuse it.
 bool parseFloat(std::string_view token, float& out) {
   if (token.size() > 1 && token[0] == '+' && token[1] != '-') token.remove_prefix(1);
   const char* end = token.data() + token.size();
-  auto [ptr, ec] = std::from_chars(token.data(), end, out);
-  if (ec == std::errc::result_out_of_range) {
-    double wide = 0.0;
-    auto [widePtr, wideEc] = std::from_chars(token.data(), end, wide);
-    if (widePtr != end) return false;
-    if (wideEc == std::errc::result_out_of_range)
-      wide = token[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-    // For exponents beyond double's range this reads 1e-999 as inf, a harmless corner case.
-    out = static_cast<float>(wide);
-    return true;
+  const auto [ptr, ec] = std::from_chars(token.data(), end, out);
+  if (ec != std::errc::result_out_of_range) return ec == std::errc() && ptr == end;
+  long double wide = 0.0L;
+  const auto [widePtr, wideEc] = std::from_chars(token.data(), end, wide);
+  if (widePtr != end) return false;
+  const bool negative = token[0] == '-';
+  if (wideEc == std::errc::result_out_of_range) {  // beyond even long double: the exponent's sign tells
+    const bool underflow = token.find("e-") != std::string_view::npos || token.find("E-") != std::string_view::npos;
+    wide = underflow ? 0.0L : std::numeric_limits<long double>::infinity();
+    if (negative) wide = -wide;
   }
-  return ec == std::errc() && ptr == end;
+  out = static_cast<float>(wide);
+  return true;
 }
 
 struct VertexData {
@@ -122,7 +125,7 @@ struct VertexData {
 // Reads the numbers of `v`, `vn` and `vt` lines and checks the corner count of `f` lines.
 // A line is one of these when, after leading blanks, it starts with the keyword and a blank:
 // the test tinyobjloader makes, so our counts and its counts are of the same lines.
-VertexData scanVertexData(std::string_view text, const ObjError& error) {
+VertexData scanVertexData(std::string_view text, const ErrorReporter& error) {
   VertexData data;
   forEachLine(text, [&](std::size_t lineNumber, std::string_view line) {
     std::size_t i = 0;
@@ -195,12 +198,7 @@ struct CornerKeyHash {
   }
 };
 
-vec3 normalizedOrDefault(const vec3& v) {
-  const float len = length(v);
-  return len > 0.0f && std::isfinite(len) ? v / len : vec3(0.0f, 0.0f, 1.0f);  // lpref's fallback
-}
-
-Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shapes, const ObjError& error) {
+Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shapes, const ErrorReporter& error) {
   // Pass 1: check every corner, count triangles, and find whether every corner has a texcoord
   // and a normal (only then are they used).
   const int positionCount = static_cast<int>(data.positions.size());
@@ -208,7 +206,16 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
   const int normalCount = static_cast<int>(data.normals.size());
   bool everyCornerHasTexcoord = true, everyCornerHasNormal = true;
   std::size_t triangleTotal = 0, faceIndex = 0;
-  auto indexText = [](int index) { return std::to_string(static_cast<long long>(index) + 1); };
+  // tinyobjloader has already turned negative (relative) indices into 0-based ones, so a value
+  // below 0 reached back before the first element and one >= count was too large in the file.
+  auto checkIndex = [&](std::size_t line, int index, int count, const char* kind, const char* keyword) {
+    if (index < 0)
+      error.failAtLine(line, std::string("a relative ") + kind + " index reaches back before the first `" + keyword +
+                                 "` line");
+    if (index >= count)
+      error.failAtLine(line, std::string(kind) + " index " + std::to_string(static_cast<long long>(index) + 1) +
+                                 " is out of range (the file has " + std::to_string(count) + " `" + keyword + "` lines)");
+  };
   for (const tinyobj::shape_t& shape : shapes) {
     std::size_t offset = 0;
     for (const unsigned char cornerCount : shape.mesh.num_face_vertices) {
@@ -217,17 +224,11 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
         error.fail("inconsistent face data from tinyobjloader");
       for (std::size_t c = 0; c < cornerCount; ++c) {
         const tinyobj::index_t& corner = shape.mesh.indices[offset + c];
-        // tinyobjloader has already turned negative (relative) indices into 0-based ones, so a
-        // value out of [0, count) was out of range in the file too.
-        if (corner.vertex_index < 0 || corner.vertex_index >= positionCount)
-          error.failAtLine(line, "position index " + indexText(corner.vertex_index) + " is out of range (the file has " +
-                                     std::to_string(positionCount) + " `v` lines)");
-        if (corner.texcoord_index < -1 || corner.texcoord_index >= texcoordCount)
-          error.failAtLine(line, "texcoord index " + indexText(corner.texcoord_index) +
-                                     " is out of range (the file has " + std::to_string(texcoordCount) + " `vt` lines)");
-        if (corner.normal_index < -1 || corner.normal_index >= normalCount)
-          error.failAtLine(line, "normal index " + indexText(corner.normal_index) + " is out of range (the file has " +
-                                     std::to_string(normalCount) + " `vn` lines)");
+        checkIndex(line, corner.vertex_index, positionCount, "position", "v");
+        // -1 is tinyobjloader's "no vt / no vn" (a relative index landing exactly there reads
+        // as absent too: the corner then simply has none).
+        if (corner.texcoord_index != -1) checkIndex(line, corner.texcoord_index, texcoordCount, "texcoord", "vt");
+        if (corner.normal_index != -1) checkIndex(line, corner.normal_index, normalCount, "normal", "vn");
         everyCornerHasTexcoord &= corner.texcoord_index >= 0;
         everyCornerHasNormal &= corner.normal_index >= 0;
       }
@@ -238,7 +239,7 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
     if (offset != shape.mesh.indices.size()) error.fail("inconsistent face data from tinyobjloader");
   }
   if (faceIndex != data.faceLines.size()) error.fail("inconsistent face count from tinyobjloader");
-  if (triangleTotal == 0) error.fail("no faces (`f` lines): not an OBJ mesh");
+  if (triangleTotal == 0) error.fail("has no faces (`f` lines), so nothing to draw: is it an OBJ file?");
   if (triangleTotal > std::numeric_limits<std::uint32_t>::max() / 3)
     error.fail("too many triangles (" + std::to_string(triangleTotal) + ") for 32-bit indices");
 
@@ -257,7 +258,7 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
       mesh.positions.push_back(data.positions[key.position]);
       positionOfVertex.push_back(static_cast<std::uint32_t>(key.position));
       if (everyCornerHasTexcoord) mesh.texcoords.push_back(data.texcoords[key.texcoord]);
-      if (everyCornerHasNormal) mesh.normals.push_back(normalizedOrDefault(data.normals[key.normal]));
+      if (everyCornerHasNormal) mesh.normals.push_back(data.normals[key.normal]);
     }
     return it->second;
   };
@@ -280,11 +281,16 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
   }
   // lpref sums face normals per OBJ position, not per (v, vt, vn) corner: do the same, so that
   // a texture seam does not become a shading seam and both renderers shade alike.
-  if (!everyCornerHasNormal) computeSmoothNormals(mesh, positionOfVertex);
+  if (everyCornerHasNormal) {
+    normalizeNormals(mesh);
+  } else {
+    computeSmoothNormals(mesh, positionOfVertex);
+  }
   return mesh;
 }
 
-Mesh loadObjText(std::string& text, const ObjError& error) {
+Mesh loadObjText(std::string& text, const ErrorReporter& error) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) error.fail("is empty");
   if (const void* nul = std::memchr(text.data(), '\0', text.size()))
     error.fail("binary data (a NUL byte at offset " + std::to_string(static_cast<const char*>(nul) - text.data()) +
                "): not an OBJ text file");
@@ -313,7 +319,7 @@ Mesh loadObjText(std::string& text, const ObjError& error) {
 }  // namespace
 
 Mesh loadObj(const std::filesystem::path& path) {
-  const ObjError error(path);
+  const ErrorReporter error(path);
   try {
     std::string text = readWholeFile(path, error);
     return loadObjText(text, error);

@@ -114,7 +114,8 @@ TEST_F(CliTest, IdModeGivesIdOneExactlyInsideAClipSpaceTriangle) {
 
 TEST_F(CliTest, ClipSpaceFourthComponentIsW) {
   const auto render = [this](const std::string& model, const std::string& out) {
-    const RunResult r = run({"render", dataFile(model), "--clip-space", "--shading", "id", "--size", "64x64", "-o", out});
+    const RunResult r =
+        run({"render", dataFile(model), "--clip-space", "--shading", "id", "--size", "64x64", "-o", out});
     ASSERT_EQ(r.exitCode, 0) << r.err;
   };
   render("clip_triangle.obj", "w1.png");

@@ -128,7 +128,7 @@ std::vector<std::vector<std::uint8_t>> renderCoverageEach(Device& device, std::s
 }
 
 std::vector<int> renderIdImage(Device& device, std::span<const WindowTriangle> triangles, int width, int height) {
-  const TargetSpec spec{.width = width, .height = height};
+  const TargetSpec spec = TargetSpec::sized(width, height);
   const Frame f = drawVertices(device, spec, standardState(), IdShader{}, toVertices(triangles, width, height));
   std::vector<int> ids(f.color.size());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(f.color[i].x);

@@ -115,6 +115,14 @@ struct TargetSpec {
   /// Cleared at the start of the pass; unset means "load" (the image starts zeroed / at 1).
   std::optional<vec4> clearColor = vec4{0.0f, 0.0f, 0.0f, 0.0f};
   std::optional<float> clearDepth = 1.0f;
+
+  static TargetSpec sized(int width, int height, std::optional<Format> depthFormat = std::nullopt) {
+    TargetSpec s;
+    s.width = width;
+    s.height = height;
+    s.depthFormat = depthFormat;
+    return s;
+  }
 };
 
 /// A pass's result read back: colors of attachment 0 as linear RGBA, depth values and the

@@ -302,7 +302,9 @@ TEST(PipelineFillRule, FansCoverEachPixelAtMostOnceAndTheCenterOnce) {
     for (std::size_t i = 0; i < count.size(); ++i)
       ASSERT_LE(count[i], 1) << "fan " << f << ": pixel (" << i % kW << "," << i / kW << ")";
     const int cx = static_cast<int>(std::floor(center.x)), cy = static_cast<int>(std::floor(center.y));
-    if (f % 2 == 0) EXPECT_EQ(count[static_cast<std::size_t>(cy) * kW + cx], 1) << "fan " << f << ": center pixel";
+    if (f % 2 == 0) {
+      EXPECT_EQ(count[static_cast<std::size_t>(cy) * kW + cx], 1) << "fan " << f << ": center pixel";
+    }
     expectEachMatchesReference(sharedDevice(), tris, kW, kH, "fan " + std::to_string(f));
 
     // The same fan as one TriangleFan draw (center first, rim closed by repeating rim 0):

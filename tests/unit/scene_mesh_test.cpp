@@ -110,6 +110,48 @@ TEST(SceneMesh, SharedKeysGiveSplitVerticesOneNormal) {
   expectNear(mesh.normals[1], normalize(faceA));
 }
 
+// Each product rounded on its own, as in lpref's build (no FMA): the volatile stores keep the
+// compiler from fusing them in this file, which is built with -march=native.
+float productDifference(float a, float b, float c, float d) {
+  volatile float ab = a * b, cd = c * d;
+  return ab - cd;
+}
+float sumOfSquares(float x, float y, float z) {
+  volatile float xx = x * x, yy = y * y, zz = z * z;
+  volatile float xy = xx + yy;
+  return xy + zz;
+}
+
+TEST(SceneMesh, SmoothNormalsRoundLikeTheReferenceRenderer) {
+  // lpref: n = cross(b - a, c - a) (glm), n / length(n), all in float without fused
+  // multiply-adds. Our normals must be bit-identical for the same triangle.
+  std::uint32_t state = 12345;
+  auto random = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f * 4.0f - 2.0f;
+  };
+  for (int trial = 0; trial < 1000; ++trial) {
+    const vec3 a(random(), random(), random()), b(random(), random(), random()), c(random(), random(), random());
+    Mesh mesh = meshOf({a, b, c}, {0, 1, 2});
+    computeSmoothNormals(mesh);
+    const vec3 u = b - a, v = c - a;
+    const vec3 n(productDifference(u.y, v.z, v.y, u.z), productDifference(u.z, v.x, v.z, u.x),
+                 productDifference(u.x, v.y, v.x, u.y));
+    const float len = std::sqrt(sumOfSquares(n.x, n.y, n.z));
+    const vec3 expected(n.x / len, n.y / len, n.z / len);
+    ASSERT_EQ(mesh.normals[0], expected) << "trial " << trial;
+  }
+}
+
+TEST(SceneMesh, NormalizeNormalsMakesUnitLengthOrTheDefault) {
+  Mesh mesh;
+  mesh.normals = {{0, 0, 2}, {3, 4, 0}, {0, 0, 0}, {kNaN, 1, 0}, {kInf, 0, 0}};
+  normalizeNormals(mesh);
+  expectNear(mesh.normals[0], {0, 0, 1});
+  expectNear(mesh.normals[1], {0.6f, 0.8f, 0});
+  for (int i = 2; i < 5; ++i) expectNear(mesh.normals[i], {0, 0, 1});
+}
+
 TEST(SceneMesh, SharedKeysMustCoverEveryPosition) {
   Mesh mesh = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2});
   const std::vector<std::uint32_t> tooShort{0, 1};

@@ -153,6 +153,17 @@ TEST(SceneObj, NonFiniteCoordinatesAreKept) {
   expectNear(bounds.max, {1, 1, 0});
 }
 
+TEST(SceneObj, NumbersOutOfFloatRangeBecomeInfinityOrZero) {
+  // As strtof (and so lpref) reads them.
+  const Mesh mesh = loadObj(writeFile("range.obj", "v 1e39 -1e400 1e-50\nv -1e-4000 +2.5 1e-40\nv 0 1 0\nf 1 2 3\n"));
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(mesh.positions[0], vec4(kInf, -kInf, 0, 1));
+  EXPECT_EQ(mesh.positions[1].x, 0.0f);
+  EXPECT_TRUE(std::signbit(mesh.positions[1].x));
+  EXPECT_EQ(mesh.positions[1].y, 2.5f);
+  EXPECT_EQ(mesh.positions[1].z, 1e-40f);  // a subnormal float, kept
+}
+
 TEST(SceneObj, WindowsLineEndingsLoadTheSame) {
   const Mesh mesh = loadObj(writeFile("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0 0.5\r\nf 1 2 3 4\r\n"));
   EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
@@ -176,7 +187,7 @@ TEST(SceneObj, MissingFileIsALoadError) { expectLoadError(objFile("does_not_exis
 
 TEST(SceneObj, DirectoryIsALoadError) { expectLoadError(objFile(""), "directory"); }
 
-TEST(SceneObj, EmptyFileIsALoadError) { expectLoadError(objFile("empty.obj"), "no faces"); }
+TEST(SceneObj, EmptyFileIsALoadError) { expectLoadError(objFile("empty.obj"), "is empty"); }
 
 TEST(SceneObj, FileWithoutFacesIsALoadError) { expectLoadError(objFile("no_faces.obj"), "no faces"); }
 
@@ -190,7 +201,7 @@ TEST(SceneObj, BinaryDataIsALoadError) {
 
 TEST(SceneObj, OutOfRangeIndexIsALoadError) {
   expectLoadError(objFile("bad_index.obj"), "line 5: position index");
-  expectLoadError(objFile("negative_out_of_range.obj"), "line 5: position index");
+  expectLoadError(objFile("negative_out_of_range.obj"), "line 5: a relative position index reaches back");
   expectLoadError(objFile("bad_normal_index.obj"), "line 6: normal index");
 }
 

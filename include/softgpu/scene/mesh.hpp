@@ -40,13 +40,18 @@ Bounds computeBounds(const Mesh& mesh);
 /// Replaces mesh.normals with smooth normals: the face normals cross(b - a, c - a) (so each
 /// weighted by twice its triangle's area) summed per vertex, then normalized. Triangles with an
 /// index out of range or a non-finite face normal (NaN/inf positions) add nothing; a vertex
-/// whose sum is zero gets (0, 0, 1).
+/// whose sum is zero gets (0, 0, 1). The float arithmetic is that of the reference renderer
+/// (lpref), so for the same triangles both get bit-identical normals.
 void computeSmoothNormals(Mesh& mesh);
 
-/// As above, but vertices with the same key share one sum, so they get the same normal.
-/// loadObj passes each vertex's OBJ position index: split corners (one position with two
-/// texture coordinates) then stay smooth, as in the reference renderer (lpref).
+/// As computeSmoothNormals(mesh), but vertices with the same key share one sum, so they get
+/// the same normal. loadObj passes each vertex's OBJ position index: a corner split in two (one
+/// position with two texture coordinates) then stays smooth, as in lpref.
 /// `sharedNormalKey` has one entry per position; keys are small integers (a dense index).
 void computeSmoothNormals(Mesh& mesh, std::span<const std::uint32_t> sharedNormalKey);
+
+/// Scales every normal to unit length; a zero or non-finite one becomes (0, 0, 1). Loaders use
+/// it on normals from a file, which need not be unit length.
+void normalizeNormals(Mesh& mesh);
 
 }  // namespace softgpu

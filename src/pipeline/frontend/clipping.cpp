@@ -17,13 +17,16 @@ ClipPlanes makeTriangleClipPlanes(ClipDepthRange range, float viewportWidth, flo
   p.plane[3] = {-1, 0, 0, gx};                                                              // x <= gx w
   p.plane[4] = {0, 1, 0, gy};
   p.plane[5] = {0, -1, 0, gy};
+  p.plane[6] = {0, 0, 0, 1};  // w - kMinClipW >= 0
+  for (float& o : p.offset) o = 0.0f;
+  p.offset[6] = -kMinClipW;
   return p;
 }
 
 std::uint32_t outcode(const ClipPlanes& planes, const vec4& position) {
   std::uint32_t code = 0;
   for (int i = 0; i < ClipPlanes::kCount; ++i)
-    if (dot(planes.plane[i], position) < 0.0f) code |= 1u << i;
+    if (!(planes.distance(i, position) >= 0.0f)) code |= 1u << i;
   return code;
 }
 
@@ -51,12 +54,11 @@ void clipTriangle(const ClipVertex (&triangle)[3], int floats, const ClipPlanes&
 
   for (int p = 0; p < ClipPlanes::kCount && in->count > 0; ++p) {
     if (!(planeMask & (1u << p))) continue;
-    const vec4& plane = planes.plane[p];
     next->count = 0;
     for (int i = 0; i < in->count; ++i) {
       const int j = (i + 1) % in->count;
-      const float di = dot(plane, in->position[i]);
-      const float dj = dot(plane, in->position[j]);
+      const float di = planes.distance(p, in->position[i]);
+      const float dj = planes.distance(p, in->position[j]);
       const bool insideI = di >= 0.0f, insideJ = dj >= 0.0f;
       if (insideI) {
         next->position[next->count] = in->position[i];

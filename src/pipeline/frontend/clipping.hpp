@@ -16,11 +16,20 @@ struct ClipVertex {
   const float* varyings;
 };
 
-/// The planes a triangle is clipped against, as dot(plane, position) >= 0 inside.
+/// The planes a triangle is clipped against, as dot(plane, position) + offset >= 0 inside:
+/// near, far, -x, +x, -y, +y (these four at the guard band) and w >= kMinClipW.
 struct ClipPlanes {
-  static constexpr int kCount = 6;  // near, far, -x, +x, -y, +y (the last four: guard band)
+  static constexpr int kCount = 7;
   vec4 plane[kCount];
+  float offset[kCount];
+
+  float distance(int p, const vec4& position) const { return dot(plane[p], position) + offset[p]; }
 };
+
+/// Near and far alone allow w = 0 when z = 0 too (a vertex at the homogeneous origin, or
+/// on the plane at infinity); the w plane keeps the perspective divide finite. Tiny, so that
+/// it never cuts geometry a real near plane keeps.
+inline constexpr float kMinClipW = 1e-20f;
 
 /// Near and far for the depth range, and x/y planes at the guard band: |x| <= gx * w and
 /// |y| <= gy * w, where gx, gy put the band `guardPixels` beyond each viewport edge.

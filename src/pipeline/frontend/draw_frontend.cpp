@@ -89,11 +89,18 @@ VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
   return s;
 }
 
-/// Clips, sets up and bins the primitives of one instance.
+/// Shaded vertices per vertex-shading task, and primitives per frontend chunk: large enough
+/// to amortize a task, small enough to balance two to dozens of workers.
+constexpr std::uint32_t kVerticesPerTask = 2048;
+constexpr std::uint32_t kPrimitivesPerChunk = 2048;
+
+/// Clips, sets up and bins primitives into one chunk of the bins, allocating from one
+/// worker's arena.
 class PrimitiveProcessor {
  public:
-  PrimitiveProcessor(const DrawInput& in, FrontendTarget& target, PipelineStatistics& stats)
-      : draw_(*in.draw), state_(*in.draw->state), target_(target), stats_(stats),
+  PrimitiveProcessor(const DrawInput& in, const FrontendTarget& target, FrameArena& arena, int chunk,
+                     PipelineStatistics& stats)
+      : draw_(*in.draw), state_(*in.draw->state), arena_(arena), bins_(target.bins), chunk_(chunk), stats_(stats),
         floats_(in.draw->kernels->varyingFloats),
         viewport_(makeViewportTransform(state_, target.width, target.height)) {
     const Viewport vp = state_.viewport.value_or(Viewport{0, 0, float(target.width), float(target.height), 0, 1});
@@ -179,20 +186,20 @@ class PrimitiveProcessor {
   static vec4 position(const float* v) { return {v[0], v[1], v[2], v[3]}; }
 
   RasterPrimitive* beginPrimitive() {
-    mark_ = target_.arena.mark();
-    RasterPrimitive* prim = new (target_.arena.allocate<RasterPrimitive>()) RasterPrimitive;
-    attributes_ = target_.arena.allocate<float>(3 * static_cast<std::size_t>(floats_));
+    mark_ = arena_.mark();
+    RasterPrimitive* prim = new (arena_.allocate<RasterPrimitive>()) RasterPrimitive;
+    attributes_ = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
     return prim;
   }
 
   void finishPrimitive(SetupResult result, RasterPrimitive* prim) {
     if (result == SetupResult::Culled) {
       ++stats_.primitivesCulled;
-      target_.arena.rollback(mark_);
+      arena_.rollback(mark_);
       return;
     }
     ++stats_.primitivesRasterized;
-    target_.bins.insert(prim);
+    bins_.insert(chunk_, prim);
   }
 
   void setupAndBinTriangle(const SetupVertex (&v)[3], const float* flatSource, std::uint32_t id) {
@@ -203,7 +210,9 @@ class PrimitiveProcessor {
 
   const DrawContext& draw_;
   const PipelineState& state_;
-  FrontendTarget& target_;
+  FrameArena& arena_;
+  TileBins& bins_;
+  int chunk_;
   PipelineStatistics& stats_;
   int floats_;
   ViewportTransform viewport_;
@@ -218,26 +227,43 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const command::Draw& d = in.params;
   if (d.count == 0 || d.instanceCount == 0) return;
   const PipelineState& state = *in.draw->state;
-  const VertexSlots slots = collectVertices(in, target.arena);
+  FrameArena& mainArena = target.arenas[0];
+  const VertexSlots slots = collectVertices(in, mainArena);
   const std::size_t stride = 4 + static_cast<std::size_t>(in.draw->kernels->varyingFloats);
-  const std::uint32_t perInstancePrimitives = primitiveCount(state.topology, d.count);
+  const std::uint32_t primitives = primitiveCount(state.topology, d.count);
   stats.verticesIn += std::uint64_t(d.count) * d.instanceCount;
-  stats.primitivesIn += std::uint64_t(perInstancePrimitives) * d.instanceCount;
+  stats.primitivesIn += std::uint64_t(primitives) * d.instanceCount;
+  const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
+  const int chunks = static_cast<int>((primitives + kPrimitivesPerChunk - 1) / kPrimitivesPerChunk);
+  PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunks, 1));
 
   for (std::uint32_t instance = 0; instance < d.instanceCount; ++instance) {
-    float* shaded = target.arena.allocate<float>(stride * slots.uniqueCount);
-    in.draw->kernels->vertex(in.draw->shader, in.fetch, slots.unique, slots.uniqueCount, d.firstInstance + instance,
-                             shaded, stride);
+    float* shaded = mainArena.allocate<float>(stride * slots.uniqueCount);
+    target.pool.parallelFor(vertexTasks, [&](int task, int) {
+      const std::uint32_t first = task * kVerticesPerTask;
+      const std::uint32_t count = std::min(kVerticesPerTask, slots.uniqueCount - first);
+      in.draw->kernels->vertex(in.draw->shader, in.fetch, slots.unique + first, count, d.firstInstance + instance,
+                               shaded + first * stride, stride);
+    });
     stats.vertexShaderInvocations += slots.uniqueCount;
-    PrimitiveProcessor processor(in, target, stats);
-    const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
-    assemblePrimitives(state.topology, d.count, [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-      switch (verticesPerPrimitive(state.topology)) {
-        case 1: processor.point(id, vertex(i0)); break;
-        case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-        default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
+
+    const int firstChunk = target.bins.addChunks(chunks);
+    std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
+    target.pool.parallelFor(chunks, [&](int chunk, int worker) {
+      PrimitiveProcessor processor(in, target, target.arenas[worker], firstChunk + chunk, chunkStats[chunk]);
+      const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
+      const std::uint32_t end = std::min(primitives, (chunk + 1) * kPrimitivesPerChunk);
+      for (std::uint32_t i = chunk * kPrimitivesPerChunk; i < end; ++i) {
+        visitPrimitive(state.topology, i, [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+          switch (verticesPerPrimitive(state.topology)) {
+            case 1: processor.point(id, vertex(i0)); break;
+            case 2: processor.line(id, vertex(i0), vertex(i1)); break;
+            default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
+          }
+        });
       }
     });
+    for (int c = 0; c < chunks; ++c) stats += chunkStats[c];
   }
 }
 

@@ -4,9 +4,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "../raster/tile_bins.hpp"
 #include "runtime/frame_arena.hpp"
+#include "runtime/thread_pool.hpp"
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/statistics.hpp"
@@ -26,12 +28,16 @@ struct DrawInput {
   IndexSource indices;  ///< used when params.indexed
 };
 
+/// Where the frontend works: one arena per worker of the pool (arena 0 belongs to the
+/// calling thread), the pass's bins and the target size.
 struct FrontendTarget {
-  FrameArena& arena;
+  std::span<FrameArena> arenas;
   TileBins& bins;
+  ThreadPool& pool;
   int width = 0, height = 0;
 };
 
+/// Runs the frontend of one draw, in parallel over chunks of its vertices and primitives.
 void runDrawFrontend(const DrawInput& input, FrontendTarget& target, PipelineStatistics& stats);
 
 }  // namespace softgpu::detail

@@ -22,20 +22,17 @@ constexpr int verticesPerPrimitive(Topology t) {
 /// Number of primitives `count` vertices make.
 std::uint32_t primitiveCount(Topology t, std::uint32_t count);
 
-/// Calls visit(primitiveId, v0, v1, v2) for each primitive; v are positions in the draw's
+/// Calls visit(primitiveId, v0, v1, v2) for primitive i; v are positions in the draw's
 /// vertex sequence (unused ones are 0).
-template <class Visit> void assemblePrimitives(Topology t, std::uint32_t count, Visit&& visit) {
-  const std::uint32_t n = primitiveCount(t, count);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    switch (t) {
-      case Topology::PointList: visit(i, i, 0u, 0u); break;
-      case Topology::LineList: visit(i, 2 * i, 2 * i + 1, 0u); break;
-      case Topology::LineStrip: visit(i, i, i + 1, 0u); break;
-      case Topology::TriangleList: visit(i, 3 * i, 3 * i + 1, 3 * i + 2); break;
-      // Odd strip triangles swap their first two successors to keep a consistent winding.
-      case Topology::TriangleStrip: visit(i, i, i + 1 + (i & 1), i + 2 - (i & 1)); break;
-      case Topology::TriangleFan: visit(i, i + 1, i + 2, 0u); break;
-    }
+template <class Visit> void visitPrimitive(Topology t, std::uint32_t i, Visit&& visit) {
+  switch (t) {
+    case Topology::PointList: visit(i, i, 0u, 0u); break;
+    case Topology::LineList: visit(i, 2 * i, 2 * i + 1, 0u); break;
+    case Topology::LineStrip: visit(i, i, i + 1, 0u); break;
+    case Topology::TriangleList: visit(i, 3 * i, 3 * i + 1, 3 * i + 2); break;
+    // Odd strip triangles swap their first two successors to keep a consistent winding.
+    case Topology::TriangleStrip: visit(i, i, i + 1 + (i & 1), i + 2 - (i & 1)); break;
+    case Topology::TriangleFan: visit(i, i + 1, i + 2, 0u); break;
   }
 }
 

@@ -29,14 +29,14 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments
     if (clear.color[a] && attachments.color[a]) clearRect(*attachments.color[a], rect, *clear.color[a]);
   if (clear.depth && attachments.depth) clearRect(*attachments.depth, rect, {*clear.depth, 0.0f, 0.0f, 1.0f});
 
-  for (const RasterPrimitive* prim : bins.bin(tile)) {
-    QuadEmitter emitter(*prim, attachments, countersByDraw[prim->draw->drawIndex]);
-    switch (prim->kind) {
-      case PrimitiveKind::Triangle: rasterizeTriangle(*prim, rect, emitter); break;
-      case PrimitiveKind::Line: rasterizeLine(*prim, rect, emitter); break;
-      case PrimitiveKind::Point: rasterizePoint(*prim, rect, emitter); break;
+  bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
+    QuadEmitter emitter(prim, attachments, countersByDraw[prim.draw->drawIndex]);
+    switch (prim.kind) {
+      case PrimitiveKind::Triangle: rasterizeTriangle(prim, rect, emitter); break;
+      case PrimitiveKind::Line: rasterizeLine(prim, rect, emitter); break;
+      case PrimitiveKind::Point: rasterizePoint(prim, rect, emitter); break;
     }
-  }
+  });
 }
 
 }  // namespace softgpu::detail

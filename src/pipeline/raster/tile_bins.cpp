@@ -7,25 +7,34 @@
 namespace softgpu::detail {
 
 void TileBins::configure(int width, int height, int tileSize) {
+  for (int c = 0; c < chunksUsed_; ++c)
+    for (auto& bin : chunks_[c]) bin.clear();
+  chunksUsed_ = 0;
   width_ = width;
   height_ = height;
   tileSize_ = tileSize;
   tileShift_ = std::countr_zero(static_cast<unsigned>(tileSize));
   tilesX_ = (width + tileSize - 1) / tileSize;
   tilesY_ = (height + tileSize - 1) / tileSize;
-  if (static_cast<int>(bins_.size()) < tilesX_ * tilesY_) bins_.resize(tilesX_ * tilesY_);
-  clear();
 }
 
-void TileBins::clear() {
-  for (auto& bin : bins_) bin.clear();
+int TileBins::addChunks(int count) {
+  const int first = chunksUsed_;
+  chunksUsed_ += count;
+  if (static_cast<int>(chunks_.size()) < chunksUsed_) chunks_.resize(chunksUsed_);
+  for (int c = first; c < chunksUsed_; ++c) {
+    if (static_cast<int>(chunks_[c].size()) < tileCount()) chunks_[c].resize(tileCount());
+    for (auto& bin : chunks_[c]) bin.clear();
+  }
+  return first;
 }
 
-void TileBins::insert(const RasterPrimitive* p) {
+void TileBins::insert(int chunk, const RasterPrimitive* p) {
   const int tx0 = std::max(0, p->minX >> tileShift_), tx1 = std::min(tilesX_ - 1, p->maxX >> tileShift_);
   const int ty0 = std::max(0, p->minY >> tileShift_), ty1 = std::min(tilesY_ - 1, p->maxY >> tileShift_);
+  auto& bins = chunks_[chunk];
   for (int ty = ty0; ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) bins_[ty * tilesX_ + tx].push_back(p);
+    for (int tx = tx0; tx <= tx1; ++tx) bins[ty * tilesX_ + tx].push_back(p);
 }
 
 Rect TileBins::tileRect(int tile) const {

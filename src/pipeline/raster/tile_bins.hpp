@@ -1,9 +1,10 @@
 // The bins of sort-middle rendering: the screen split into square tiles, and for each tile
-// the setup primitives that touch it, in submission order.
+// the setup primitives that touch it, in submission order. The frontend works on chunks of
+// primitives in parallel; each chunk has bins of its own, and a tile reads the chunks in
+// order, so the order is the submission order whatever thread set up which chunk.
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "softgpu/detail/raster_primitive.hpp"
@@ -13,22 +14,29 @@ namespace softgpu::detail {
 
 class TileBins {
  public:
-  /// Sets the grid for a target size; keeps each bin's memory for reuse.
+  /// Sets the grid for a target size and empties every bin; keeps their memory for reuse.
   void configure(int width, int height, int tileSize);
-  void clear();
-  /// Appends the primitive to every tile its pixel bounds touch.
-  void insert(const RasterPrimitive* primitive);
+  /// Reserves `count` new chunks after those already used in this pass; returns the first.
+  int addChunks(int count);
+  /// Appends the primitive to every tile its pixel bounds touch, in the given chunk.
+  void insert(int chunk, const RasterPrimitive* primitive);
 
   int tileCount() const { return tilesX_ * tilesY_; }
   int tileSize() const { return tileSize_; }
   /// Pixel rectangle of a tile, clipped to the target.
   Rect tileRect(int tile) const;
-  std::span<const RasterPrimitive* const> bin(int tile) const { return bins_[tile]; }
+
+  /// Calls visit(primitive) for the tile's primitives in submission order.
+  template <class Visit> void forEachPrimitive(int tile, Visit&& visit) const {
+    for (int c = 0; c < chunksUsed_; ++c)
+      for (const RasterPrimitive* p : chunks_[c][tile]) visit(*p);
+  }
 
  private:
   int width_ = 0, height_ = 0, tileSize_ = 64, tileShift_ = 6;
   int tilesX_ = 0, tilesY_ = 0;
-  std::vector<std::vector<const RasterPrimitive*>> bins_;
+  int chunksUsed_ = 0;
+  std::vector<std::vector<std::vector<const RasterPrimitive*>>> chunks_;  // [chunk][tile]
 };
 
 }  // namespace softgpu::detail
