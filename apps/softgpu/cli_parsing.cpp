@@ -39,6 +39,12 @@ std::optional<vec3> threeFloats(std::string_view text) {
   return vec3{xyz[0], xyz[1], xyz[2]};
 }
 
+float parseFiniteFloat(std::string_view text) {
+  const std::optional<float> value = parseNumber<float>(text);
+  if (!value || !std::isfinite(*value)) fail("a finite number", text);
+  return *value;
+}
+
 std::string numberText(double value) {
   std::string text = std::to_string(value);
   // to_string prints six decimals; the bounds we print read better without the trailing zeros.
@@ -48,12 +54,6 @@ std::string numberText(double value) {
 }
 
 }  // namespace
-
-float parseFiniteFloat(std::string_view text) {
-  const std::optional<float> value = parseNumber<float>(text);
-  if (!value || !std::isfinite(*value)) fail("a finite number", text);
-  return *value;
-}
 
 float parseFloatBetween(std::string_view text, float lo, float hi) {
   const float value = parseFiniteFloat(text);

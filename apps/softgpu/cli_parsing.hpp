@@ -21,9 +21,8 @@ namespace softgpu::cli {
 /// Every parser throws std::invalid_argument with a message saying what it expected and what it
 /// got; CLI11 prefixes the option name when it reports the message.
 
-/// A finite decimal float (NaN and infinities are rejected: no option of ours means them).
-float parseFiniteFloat(std::string_view text);
-/// A finite float with lo < value < hi.
+/// A finite decimal float with lo < value < hi (NaN and infinities are rejected: no option of
+/// ours means them).
 float parseFloatBetween(std::string_view text, float lo, float hi);
 /// A decimal integer with lo <= value <= hi.
 int parseIntBetween(std::string_view text, int lo, int hi);
@@ -54,14 +53,16 @@ template <class E> struct Choice {
 };
 /// Throws the message for a `text` that is none of `names`, listing them.
 [[noreturn]] void throwNotOneOf(std::string_view text, std::span<const std::string_view> names);
+template <class E> std::vector<std::string_view> choiceNames(std::span<const Choice<E>> choices) {
+  std::vector<std::string_view> names;
+  for (const Choice<E>& choice : choices) names.push_back(choice.name);
+  return names;
+}
 /// The value of the choice named `text`.
 template <class E> E parseChoice(std::string_view text, std::span<const Choice<E>> choices) {
-  std::vector<std::string_view> names;
-  for (const Choice<E>& choice : choices) {
+  for (const Choice<E>& choice : choices)
     if (choice.name == text) return choice.value;
-    names.push_back(choice.name);
-  }
-  throwNotOneOf(text, names);
+  throwNotOneOf(text, choiceNames(choices));
 }
 
 /// A CLI11 validator accepting what `parse` accepts, with its message as the error. It has no

@@ -196,18 +196,14 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
           "F", "far plane distance, > near (default 10 r)"),
   };
 
-  std::vector<std::string_view> shadingNames;
-  for (const Choice<ShadingMode>& choice : shadingChoices()) shadingNames.push_back(choice.name);
   addParsedOption(
       cmd, "--shading", o.settings.shading,
-      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(shadingNames, "|"),
+      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(choiceNames(shadingChoices()), "|"),
       "shading mode (default " + std::string(shadingModeName(defaults.shading)) +
           "); id writes triangle index + 1 as 24-bit RGB, depth a gray preview");
-  std::vector<std::string_view> cullNames;
-  for (const Choice<CullMode>& choice : kCullChoices) cullNames.push_back(choice.name);
   addParsedOption(
       cmd, "--cull", o.settings.cull,
-      [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(cullNames, "|"),
+      [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
       "faces to discard (default none)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",

@@ -23,6 +23,8 @@ class Fence {
   bool signaled() const;
   /// Statistics of each draw of the submitted command buffer, by draw index (after wait()).
   const std::vector<PipelineStatistics>& drawStatistics() const;
+  /// Time spent in the frontend and the backend (after wait()).
+  const StageTimings& stageTimings() const;
 
  private:
   friend class Queue;

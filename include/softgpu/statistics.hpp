@@ -30,4 +30,10 @@ struct PipelineStatistics {
   }
 };
 
+/// Wall-clock time a submission spent in each half of the pipeline.
+struct StageTimings {
+  double frontendMs = 0.0;  ///< vertex fetch and shading, clipping, setup, binning (all draws)
+  double backendMs = 0.0;   ///< per-tile rasterization, shading, depth and output (all passes)
+};
+
 }  // namespace softgpu

@@ -154,6 +154,7 @@ struct MeshRenderer::Impl {
   Image color, depth;
   CommandBuffer commands;
   PipelineStatistics stats;
+  StageTimings timings;
 
   Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
       : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
@@ -191,6 +192,7 @@ struct MeshRenderer::Impl {
     const Fence fence = device.queue().submit(commands);
     fence.wait();
     stats = fence.drawStatistics().at(0);
+    timings = fence.stageTimings();
     if (settings.shading == ShadingMode::Depth) writeDepthPreview(depth, color);
   }
 };
@@ -202,5 +204,6 @@ void MeshRenderer::renderFrame() { impl_->render(); }
 const Image& MeshRenderer::color() const { return impl_->color; }
 const Image& MeshRenderer::depth() const { return impl_->depth; }
 const PipelineStatistics& MeshRenderer::statistics() const { return impl_->stats; }
+const StageTimings& MeshRenderer::stageTimings() const { return impl_->timings; }
 
 }  // namespace softgpu

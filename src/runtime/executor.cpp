@@ -1,6 +1,7 @@
 // Command execution (see executor.hpp).
 #include "executor.hpp"
 
+#include <chrono>
 #include <string>
 
 #include "pipeline/frontend/draw_frontend.hpp"
@@ -49,7 +50,16 @@ Executor::Executor(int threads, int tileSize)
   countersByWorker_.resize(pool_.size());
 }
 
-void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics) {
+namespace {
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+}  // namespace
+
+void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics,
+                       StageTimings& timings) {
+  timings = {};
   drawStatistics.assign(commands.drawCount(), PipelineStatistics{});
   for (auto& counters : countersByWorker_) counters.assign(commands.drawCount(), FragmentCounters{});
 
@@ -67,7 +77,9 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       pass = begin;
       bins_.configure(width, height, tileSize_);
     } else if (std::holds_alternative<command::EndRendering>(c)) {
+      const Clock::time_point start = Clock::now();
       runBackend(*pass, drawStatistics);
+      timings.backendMs += millisecondsSince(start);
       pass = nullptr;
     } else if (const auto* bind = std::get_if<command::BindPipeline>(&c)) {
       pipeline = bind->pipeline;
@@ -91,7 +103,9 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       input.params = *draw;
       input.indices = indices;
       FrontendTarget target{std::span(arenas_.get(), pool_.size()), bins_, pool_, width, height};
+      const Clock::time_point start = Clock::now();
       runDrawFrontend(input, target, drawStatistics[drawIndex]);
+      timings.frontendMs += millisecondsSince(start);
       ++drawIndex;
     }
   }

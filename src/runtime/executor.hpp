@@ -18,7 +18,7 @@ class Executor {
  public:
   Executor(int threads, int tileSize);
   /// Executes the commands; drawStatistics gets one entry per draw.
-  void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics);
+  void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics, StageTimings& timings);
   int threadCount() const { return pool_.size(); }
 
  private:

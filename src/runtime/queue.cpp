@@ -10,13 +10,14 @@ namespace detail {
 struct SubmissionState {
   bool done = false;
   std::vector<PipelineStatistics> drawStatistics;
+  StageTimings timings;
 };
 }  // namespace detail
 
 Fence Queue::submit(const CommandBuffer& commands) {
   Fence fence;
   fence.state_ = std::make_shared<detail::SubmissionState>();
-  executor_->execute(commands, fence.state_->drawStatistics);
+  executor_->execute(commands, fence.state_->drawStatistics, fence.state_->timings);
   fence.state_->done = true;
   return fence;
 }
@@ -32,6 +33,11 @@ bool Fence::signaled() const { return state_ && state_->done; }
 const std::vector<PipelineStatistics>& Fence::drawStatistics() const {
   if (!state_) throw ApiError("Fence::drawStatistics: the fence belongs to no submission");
   return state_->drawStatistics;
+}
+
+const StageTimings& Fence::stageTimings() const {
+  if (!state_) throw ApiError("Fence::stageTimings: the fence belongs to no submission");
+  return state_->timings;
 }
 
 }  // namespace softgpu

@@ -120,7 +120,8 @@ void appendPatch(int patch, int n, PositionWelder& welder, Mesh& mesh) {
       const SurfacePoint s = evaluatePatch(net, u, v);
       mesh.positions.emplace_back(welder.weld(vec3(zUpToYUp(s.position))), 1.0f);
       mesh.normals.push_back(vec3(zUpToYUp(outwardNormal(net, u, v, s))));
-      // Per patch, as glutSolidTeapot has it: s around or across the patch, t = 1 at its top edge.
+      // Per patch (each holds the whole [0, 1]^2): s = v, t = 1 - u, so on the body patches,
+      // whose first row is their top edge, the texture stands upright.
       mesh.texcoords.emplace_back(static_cast<float>(v), static_cast<float>(1.0 - u));
     }
   }

@@ -142,7 +142,9 @@ TEST(PipelineClipping, TriangleCrossingNearKeepsTheVisiblePartExactly) {
   // No fragment in front of near: the interpolated clip z is >= 0 wherever something is drawn.
   const Frame f = drawClip(tri);
   for (std::size_t i = 0; i < got.size(); ++i)
-    if (got[i]) EXPECT_GE(f.color[i].z, -1e-6f) << "pixel " << i % kW << "," << i / kW;
+    if (got[i]) {
+      EXPECT_GE(f.color[i].z, -1e-6f) << "pixel " << i % kW << "," << i / kW;
+    }
 }
 
 TEST(PipelineClipping, TriangleCrossingFarKeepsTheVisiblePartExactly) {
@@ -156,7 +158,9 @@ TEST(PipelineClipping, TriangleCrossingFarKeepsTheVisiblePartExactly) {
   EXPECT_EQ(ids.total().primitivesClipped, 1u);
   const Frame f = drawClip(tri);
   for (std::size_t i = 0; i < got.size(); ++i)
-    if (got[i]) EXPECT_LE(f.color[i].z, 1.0f + 1e-6f) << "pixel " << i % kW << "," << i / kW;
+    if (got[i]) {
+      EXPECT_LE(f.color[i].z, 1.0f + 1e-6f) << "pixel " << i % kW << "," << i / kW;
+    }
 }
 
 TEST(PipelineClipping, VertexExactlyOnNearPlaneIsNotClipped) {
@@ -180,12 +184,11 @@ dvec4 project(const dvec3& view) {
 }
 
 /// The visible region of a clip-space triangle in window space, per pixel, from the double
-/// clipper (near and far only: x and y are bounded by the pixel grid anyway).
+/// clipper against the whole view volume (x and y too, so that cut vertices stay at w > 0
+/// and the polygon is bounded even where the triangle reaches w = 0).
 std::vector<PixelClass> visibleClasses(const std::vector<dvec4>& tri, const Viewport& vp, double margin,
                                        ClipDepthRange range = ClipDepthRange::ZeroToOne) {
-  const auto planes = viewVolumePlanes(range);
-  const std::vector<dvec4> nearFar{planes[0], planes[1]};
-  const auto poly = clipPolygon(tri, nearFar);
+  const auto poly = clipPolygon(tri, viewVolumePlanes(range));
   std::vector<dvec2> window;
   for (const dvec4& p : poly) window.push_back(toWindow(p, vp));
   return classifyPixels(window, kW, kH, margin);
@@ -265,7 +268,10 @@ std::array<double, 3> clipBarycentrics(const std::vector<dvec4>& c, double nx, d
 TEST(PipelineClipping, ClippedVerticesInterpolateAttributesExactly) {
   // The attribute is a linear function of the clip position, so wherever a pixel is drawn
   // it must equal that function at the surface point seen through the pixel center, however
-  // the triangle was cut (near, far, guard band).
+  // the triangle was cut (near, far, guard band). Tolerance: snapping moves each (cut)
+  // vertex by up to 1/512 px per axis, which moves the interpolated value by up to about
+  // |gradient per px| / 362; we allow |gradient| / 256, plus float rounding (2e-4 relative).
+  // Affine (not perspective-correct) interpolation would be off by 0.1 and more here.
   const auto attributeOf = [](const dvec4& c) {
     return dvec4{0.5 * c.x + 0.25 * c.w, c.y - 0.5 * c.z, 2.0 * c.z + 1.0 * c.w, 0.125 * c.x + c.w};
   };
@@ -285,17 +291,24 @@ TEST(PipelineClipping, ClippedVerticesInterpolateAttributesExactly) {
     const Frame f = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), standardState(), AttributeShader{}, verts);
     const Frame ids = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), standardState(), IdShader{}, verts);
     EXPECT_EQ(ids.total().primitivesClipped, 1u) << "scene " << k;
+    // The value at window point (wx, wy), full-target viewport.
+    const auto expected = [&](double wx, double wy) {
+      const double nx = 2.0 * wx / kW - 1.0, ny = 1.0 - 2.0 * wy / kH;
+      const auto b = clipBarycentrics(clipD, nx, ny);
+      return attributeOf(clipD[0] * b[0] + clipD[1] * b[1] + clipD[2] * b[2]);
+    };
     int checked = 0;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
         if (ids.at(x, y).x == 0.0f) continue;
-        const dvec2 n = pixelCenterNdc(x, y, kW, kH);
-        const auto b = clipBarycentrics(clipD, n.x, n.y);
-        const dvec4 want = attributeOf(clipD[0] * b[0] + clipD[1] * b[1] + clipD[2] * b[2]);
+        const dvec4 want = expected(x + 0.5, y + 0.5);
+        const dvec4 ddx = (expected(x + 1.0, y + 0.5) - expected(x, y + 0.5));
+        const dvec4 ddy = (expected(x + 0.5, y + 1.0) - expected(x + 0.5, y));
         const vec4 got = f.at(x, y);
-        for (int ch = 0; ch < 4; ++ch)
-          ASSERT_NEAR(got[ch], want[ch], 2e-4 * (1.0 + std::abs(want[ch])))
-              << "scene " << k << " pixel " << x << "," << y << " channel " << ch;
+        for (int ch = 0; ch < 4; ++ch) {
+          const double tol = std::hypot(ddx[ch], ddy[ch]) / 256 + 2e-4 * (1.0 + std::abs(want[ch]));
+          ASSERT_NEAR(got[ch], want[ch], tol) << "scene " << k << " pixel " << x << "," << y << " channel " << ch;
+        }
         ++checked;
       }
     EXPECT_GT(checked, 50) << "scene " << k;
@@ -404,9 +417,10 @@ void expectContained(const Frame& f, const Rect& vp, const std::string& label) {
 }
 
 TEST(PipelineClipping, DegenerateWNeitherCrashesNorLeaks) {
-  // Vertices with w = 0, tiny or negative, in a viewport smaller than the target. Wherever
-  // the double clipper says the triangle is visible (all its cut vertices at w > 0), the
-  // drawn region must match it outside a 1/16 px band.
+  // Vertices with w = 0, tiny or negative, in a viewport smaller than the target. The drawn
+  // region must match the double clipper's visible polygon outside a 1/16 px band (a
+  // triangle crossing both near and far can reach w = 0, where z = 0 and z = w meet: a
+  // point at infinity, whose direction only homogeneous clipping gets right).
   const Rect vpRect{16, 8, 32, 40};
   PipelineState state = standardState();
   state.viewport = Viewport{16, 8, 32, 40, 0, 1};
@@ -432,20 +446,15 @@ TEST(PipelineClipping, DegenerateWNeitherCrashesNorLeaks) {
     const Frame fc = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), state, FragCoordShader{},
                                   withClipAsAttribute(tri));
     expectContained(fc, vpRect, label + " (fragCoord)");
-    // Reference where the visible polygon is well defined.
-    const auto planes = viewVolumePlanes();
-    const std::vector<dvec4> nearFar{planes[0], planes[1]};
-    const auto poly = clipPolygon(toDouble(tri), nearFar);
-    bool defined = true;
-    for (const dvec4& p : poly) defined = defined && p.w > 0;
-    if (!defined || poly.size() < 3) continue;
+    // The reference: the double clipper against the whole view volume, which keeps every
+    // cut vertex at w > 0 unless the triangle passes through the homogeneous origin.
+    const auto poly = clipPolygon(toDouble(tri), viewVolumePlanes());
+    bool defined = poly.size() >= 3;
+    for (const dvec4& p : poly) defined = defined && p.w > 1e-9;
+    if (!defined) continue;
     std::vector<dvec2> window;
     for (const dvec4& p : poly) window.push_back(toWindow(p, vp));
-    auto classes = classifyPixels(window, kW, kH, 1.0 / 16);
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x)
-        if (!(x >= vpRect.x && x < vpRect.x + vpRect.width && y >= vpRect.y && y < vpRect.y + vpRect.height))
-          classes[static_cast<std::size_t>(y) * kW + x] = PixelClass::Outside;
+    const auto classes = classifyPixels(window, kW, kH, 1.0 / 16);
     const Frame ids = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), state, IdShader{}, withClipAsAttribute(tri));
     expectCoverageMatchesClasses(ids.maskOfX(), classes, label);
     ++compared;
@@ -471,6 +480,27 @@ TEST(PipelineClipping, VertexAtTheHomogeneousOrigin) {
     const Frame fc = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), state, FragCoordShader{},
                                   withClipAsAttribute(cases[k]));
     expectContained(fc, vpRect, "case " + std::to_string(k) + " (fragCoord)");
+  }
+  // Lines and points with such an end or center: a line from the origin (each plane
+  // distance 0, so Liang-Barsky keeps the whole segment) and points at w = 1e-40 (inside
+  // every |x|, |y|, z <= w test with x = y = z = 0, but 1 / w overflows).
+  PipelineState lineState = state, pointState = state;
+  lineState.topology = Topology::LineList;
+  pointState.topology = Topology::PointList;
+  pointState.pointSize = 3.0f;
+  const std::vector<std::pair<PipelineState, std::vector<vec4>>> others = {
+      {lineState, {{0, 0, 0, 0}, {0.5f, 0.25f, 0.5f, 1.0f}}},
+      {lineState, {{0, 0, 0, 1e-40f}, {0.5f, 0.25f, 0.5f, 1.0f}}},
+      {pointState, {{0, 0, 0, 1e-40f}}},
+      {pointState, {{0, 0, 0, 0}}},
+  };
+  for (std::size_t k = 0; k < others.size(); ++k) {
+    const auto& [st, prim] = others[k];
+    const Frame f = drawClip(prim, st);
+    expectContained(f, vpRect, "line/point case " + std::to_string(k));
+    const Frame fc = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), st, FragCoordShader{},
+                                  withClipAsAttribute(prim));
+    expectContained(fc, vpRect, "line/point case " + std::to_string(k) + " (fragCoord)");
   }
 }
 
@@ -588,7 +618,9 @@ TEST(PipelineClipping, GLDepthRangeClipsAtMinusW) {
   EXPECT_EQ(got, referenceCoverage({{dvec2{8, 8}, dvec2{56, 8}, dvec2{8, 56}}}, kW, kH));
   // Window depth = z / 2 + 1/2 = 0.25 for GL.
   for (std::size_t i = 0; i < got.size(); ++i)
-    if (got[i]) ASSERT_FLOAT_EQ(f.color[i].z, 0.25f);
+    if (got[i]) {
+      ASSERT_FLOAT_EQ(f.color[i].z, 0.25f);
+    }
   got = coverageOf(inside, standardState(), TargetSpec::sized(kW, kH), &f);
   EXPECT_EQ(std::count(got.begin(), got.end(), 1), 0);
   // z = -3 at (8, 8), +1 elsewhere: GL's near (z = -w) cuts both edges at their midpoints;

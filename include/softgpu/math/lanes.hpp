@@ -77,6 +77,12 @@ template <class T, class Abi> bool any(const stdx::simd_mask<T, Abi>& m) { retur
 template <class T, class Abi> bool all(const stdx::simd_mask<T, Abi>& m) { return stdx::all_of(m); }
 template <class T, class Abi> bool none(const stdx::simd_mask<T, Abi>& m) { return stdx::none_of(m); }
 
+/// The lanes of a mask as bits (bit i = lane i). libstdc++'s own conversion: the Parallelism
+/// TS has none, and this one compiles to a single mask move.
+template <class T, class Abi> std::uint64_t laneBits(const stdx::simd_mask<T, Abi>& m) {
+  return m.__to_bitset().to_ullong();
+}
+
 // --- shared ----------------------------------------------------------------------------
 template <class F> F clamp(const F& v, const F& lo, const F& hi) { return min(max(v, lo), hi); }
 template <class F> F saturate(const F& v) { return clamp(v, F(0.0f), F(1.0f)); }

@@ -67,6 +67,8 @@ class MeshRenderer {
   const Image& depth() const;
   /// Statistics of the last frame's draw.
   const PipelineStatistics& statistics() const;
+  /// Frontend and backend time of the last frame.
+  const StageTimings& stageTimings() const;
 
  private:
   struct Impl;

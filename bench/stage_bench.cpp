@@ -1,0 +1,48 @@
+// Whole frames of real meshes through MeshRenderer, with the frontend and backend time of
+// each frame reported as counters: where a frame's time goes.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "softgpu/device.hpp"
+#include "softgpu/render/mesh_renderer.hpp"
+#include "softgpu/scene/builtin_models.hpp"
+#include "softgpu/scene/obj_loader.hpp"
+
+namespace {
+
+using namespace softgpu;
+
+Mesh benchMesh(const std::string& name) {
+  if (name == "teapot") return makeTeapot();
+  if (name == "spot") return loadObj(std::filesystem::path(SOFTGPU_TEST_DATA) / "spot.obj");
+  return loadObj(std::filesystem::path(SOFTGPU_MODELS_DIR) / (name + ".obj"));
+}
+
+void frame(benchmark::State& state, const std::string& model, int width, int height, ShadingMode shading) {
+  const Mesh mesh = benchMesh(model);
+  Device device(DeviceOptions{.threads = static_cast<int>(state.range(0))});
+  MeshRenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.shading = shading;
+  s.camera = frameBounds(computeBounds(mesh));
+  MeshRenderer renderer(device, mesh, s);
+  renderer.renderFrame();
+  double frontend = 0.0, backend = 0.0;
+  for (auto _ : state) {
+    renderer.renderFrame();
+    frontend += renderer.stageTimings().frontendMs;
+    backend += renderer.stageTimings().backendMs;
+  }
+  state.counters["frontend_ms"] = benchmark::Counter(frontend / state.iterations());
+  state.counters["backend_ms"] = benchmark::Counter(backend / state.iterations());
+  state.counters["triangles"] = static_cast<double>(mesh.triangleCount());
+}
+
+BENCHMARK_CAPTURE(frame, teapot_phong_720p, std::string("teapot"), 1280, 720, ShadingMode::Phong)
+    ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(frame, spot_phong_1080p, std::string("spot"), 1920, 1080, ShadingMode::Phong)
+    ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
