@@ -22,14 +22,14 @@ class Image {
   Format format() const { return format_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  std::size_t rowPitch() const { return static_cast<std::size_t>(width_) * bytesPerTexel(format_); }
+  std::size_t rowPitch() const { return pitch_; }
+  std::size_t texelSize() const { return texelSize_; }
 
-  std::byte* texel(int x, int y) { return data_.data() + y * rowPitch() + x * bytesPerTexel(format_); }
-  const std::byte* texel(int x, int y) const {
-    return data_.data() + y * rowPitch() + x * bytesPerTexel(format_);
-  }
-  std::span<std::byte> bytes() { return data_; }
-  std::span<const std::byte> bytes() const { return data_; }
+  std::byte* texel(int x, int y) { return data_.data() + y * pitch_ + x * texelSize_; }
+  const std::byte* texel(int x, int y) const { return data_.data() + y * pitch_ + x * texelSize_; }
+  /// The texels, row by row (row 0 = top), tightly packed.
+  std::span<std::byte> bytes() { return {data_.data(), pitch_ * height_}; }
+  std::span<const std::byte> bytes() const { return {data_.data(), pitch_ * height_}; }
 
   /// Fills every texel: color formats take linear RGBA, depth formats take color.x as depth.
   void clear(const vec4& value);
@@ -47,6 +47,9 @@ class Image {
  private:
   Format format_ = Format::RGBA8_UNORM;
   int width_ = 0, height_ = 0;
+  std::size_t texelSize_ = 4, pitch_ = 0;
+  // One row more than the texels: the backend reads whole 2x2 quads, whose far row or column
+  // may lie one past the edge (those lanes are masked, never written).
   std::vector<std::byte> data_;
 };
 

@@ -14,15 +14,17 @@ Image::Image(Format format, int width, int height) : format_(format), width_(wid
   if (width < 1 || height < 1 || width > kMaxDimension || height > kMaxDimension)
     throw ApiError("Image: size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is outside 1.." + std::to_string(kMaxDimension));
-  data_.resize(static_cast<std::size_t>(width) * height * bytesPerTexel(format));
+  texelSize_ = bytesPerTexel(format);
+  pitch_ = static_cast<std::size_t>(width) * texelSize_;
+  data_.resize(pitch_ * (static_cast<std::size_t>(height) + 1) + texelSize_);
 }
 
 void Image::clear(const vec4& value) {
   if (data_.empty()) return;
-  const std::size_t bpp = bytesPerTexel(format_);
   std::byte texel[16];
   encodeColor(format_, value, texel);
-  for (std::size_t i = 0; i < data_.size(); i += bpp) std::copy(texel, texel + bpp, data_.data() + i);
+  const std::size_t size = pitch_ * height_;
+  for (std::size_t i = 0; i < size; i += texelSize_) std::memcpy(data_.data() + i, texel, texelSize_);
 }
 
 void Image::clearDepth(float depth) { clear({depth, 0.0f, 0.0f, 1.0f}); }

@@ -198,6 +198,19 @@ TEST_F(CliTest, CameraOptionsOverrideTheFraming) {
   EXPECT_EQ(readPng(dir / "away.png").countNot(0, 0, 0), 0u);
 }
 
+TEST_F(CliTest, DepthTestOffDrawsInFaceOrder) {
+  const RunResult on = run({"render", "--size", "160x90", "--shading", "id", "-o", "on.png"});
+  const RunResult off = run({"render", "--size", "160x90", "--shading", "id", "--depth-test", "off", "-o", "off.png"});
+  ASSERT_EQ(on.exitCode, 0) << on.err;
+  ASSERT_EQ(off.exitCode, 0) << off.err;
+  // Without the test a later triangle overwrites a nearer earlier one: the teapot's far side
+  // (drawn after the near side in places) shows through.
+  const RgbImage a = readPng(dir / "on.png"), b = readPng(dir / "off.png");
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  EXPECT_NE(a.rgb, b.rgb);
+  EXPECT_EQ(a.countNot(0, 0, 0), b.countNot(0, 0, 0));  // the same pixels are covered
+}
+
 TEST_F(CliTest, ThreadCountDoesNotChangeTheImage) {
   const RunResult one = run({"render", "--size", "200x120", "--threads", "1", "-o", "one.png"});
   const RunResult two = run({"render", "--size", "200x120", "--threads", "2", "-o", "two.png"});

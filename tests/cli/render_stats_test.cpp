@@ -100,5 +100,20 @@ TEST_F(CliTest, StatsWithoutRepeatTimeTheOneFrame) {
   EXPECT_EQ(json->at("shading"), "id");
 }
 
+TEST_F(CliTest, CullOptionReachesThePipeline) {
+  const auto culled = [this](const std::string& mode) {
+    const RunResult r = run({"render", "teapot", "--size", "64x64", "--stats", "--cull", mode});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const auto json = parseFlatJson(r.out.substr(0, r.out.size() - 1));
+    EXPECT_TRUE(json && json->contains("primitives_culled")) << r.out;
+    return json && json->contains("primitives_culled") ? std::stoll(json->at("primitives_culled")) : -1;
+  };
+  // Without culling only triangles off screen or of zero area are culled; each face mode adds
+  // the teapot's triangles that face away from (back) or towards (front) the camera.
+  const long long none = culled("none");
+  EXPECT_GT(culled("back"), none);
+  EXPECT_GT(culled("front"), none);
+}
+
 }  // namespace
 }  // namespace softgpu::clitest

@@ -34,6 +34,37 @@ struct LaneLayout {
   }
 };
 
+/// Reads the 2x2 texels of every quad of the batch, 32 bits each, into lane order; lanes
+/// past the batch read 0. Images keep a spare row, so a quad's far texels may lie past an edge.
+inline void loadQuads(const Image& image, const QuadBatch& batch, std::uint32_t* out) {
+  const std::size_t pitch = image.rowPitch();
+  for (int q = 0; q < batch.count; ++q) {
+    const std::byte* row = image.texel(batch.x[q], batch.y[q]);
+    std::memcpy(out + 4 * q, row, 8);
+    std::memcpy(out + 4 * q + 2, row + pitch, 8);
+  }
+  for (int lane = 4 * batch.count; lane < kLaneCount; ++lane) out[lane] = 0;
+}
+
+/// Writes the live lanes' 32-bit texels back to their quads.
+inline void storeQuads(Image& image, const QuadBatch& batch, const std::uint32_t* values, const LaneMask& live) {
+  const std::size_t pitch = image.rowPitch();
+  const std::uint64_t bits = laneBits(live);
+  for (int q = 0; q < batch.count; ++q) {
+    const unsigned quad = (bits >> (4 * q)) & 15u;
+    if (quad == 0) continue;
+    std::byte* row = image.texel(batch.x[q], batch.y[q]);
+    if (quad == 15u) {
+      std::memcpy(row, values + 4 * q, 8);
+      std::memcpy(row + pitch, values + 4 * q + 2, 8);
+      continue;
+    }
+    for (int corner = 0; corner < 4; ++corner)
+      if (quad & (1u << corner))
+        std::memcpy(row + (corner >> 1) * pitch + (corner & 1) * 4, values + 4 * q + corner, 4);
+  }
+}
+
 inline LaneMask compareDepthLanes(CompareOp op, const Lanes& fragment, const Lanes& stored) {
   switch (op) {
     case CompareOp::Never: return LaneMask(false);
@@ -51,17 +82,17 @@ inline LaneMask compareDepthLanes(CompareOp op, const Lanes& fragment, const Lan
 /// Depth test (and write, when it passes and writing is on) of the live lanes against the
 /// depth attachment; returns the lanes that passed. D32F runs lane-parallel; D16 compares
 /// at its own precision (Vulkan: depth is converted to the attachment format first).
-inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const LaneLayout& layout,
-                               const Lanes& depth, LaneMask live) {
+inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const QuadBatch& batch,
+                               const LaneLayout& layout, const Lanes& depth, LaneMask live) {
   if (!state.testEnable || depthImage == nullptr) return live;
   if (depthImage->format() == Format::D32_FLOAT) {
-    alignas(64) float stored[kLaneCount];
-    for (int lane = 0; lane < kLaneCount; ++lane)
-      stored[lane] = live[lane] ? *reinterpret_cast<const float*>(depthImage->texel(layout.x[lane], layout.y[lane])) : 0.0f;
-    live = live && compareDepthLanes(state.compareOp, depth, Lanes(stored, stdx::vector_aligned));
-    if (state.writeEnable)
-      for (int lane = 0; lane < kLaneCount; ++lane)
-        if (live[lane]) *reinterpret_cast<float*>(depthImage->texel(layout.x[lane], layout.y[lane])) = depth[lane];
+    alignas(64) std::uint32_t stored[kLaneCount];
+    loadQuads(*depthImage, batch, stored);
+    live = live && compareDepthLanes(state.compareOp, depth, std::bit_cast<Lanes>(stored));
+    if (state.writeEnable) {
+      const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
+      storeQuads(*depthImage, batch, values.data(), live);
+    }
     return live;
   }
   const Format format = depthImage->format();
@@ -89,7 +120,8 @@ inline LaneInts unorm8Lanes(const Lanes& v) {
 
 template <std::size_t Colors>
 void writeColorLanes(const AttachmentSet& attachments, const PipelineState& state,
-                     const std::array<vec4T<Lanes>, Colors>& colors, const LaneLayout& layout, const LaneMask& live) {
+                     const std::array<vec4T<Lanes>, Colors>& colors, const QuadBatch& batch, const LaneLayout& layout,
+                     const LaneMask& live) {
   const int count = std::min(attachments.colorCount, static_cast<int>(Colors));
   for (int a = 0; a < count; ++a) {
     Image* image = attachments.color[a];
@@ -98,11 +130,8 @@ void writeColorLanes(const AttachmentSet& attachments, const PipelineState& stat
     const vec4T<Lanes>& c = colors[a];
     if (image->format() == Format::RGBA8_UNORM && mask == RGBA) {
       const LaneInts packed = unorm8Lanes(c.x) | (unorm8Lanes(c.y) << 8) | (unorm8Lanes(c.z) << 16) | (unorm8Lanes(c.w) << 24);
-      for (int lane = 0; lane < kLaneCount; ++lane)
-        if (live[lane]) {
-          const std::uint32_t texel = static_cast<std::uint32_t>(packed[lane]);
-          std::memcpy(image->texel(layout.x[lane], layout.y[lane]), &texel, 4);
-        }
+      const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(packed);
+      storeQuads(*image, batch, texels.data(), live);
       continue;
     }
     for (int lane = 0; lane < kLaneCount; ++lane) {
@@ -139,7 +168,7 @@ void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const A
   const Lanes depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
 
   if constexpr (kEarlyDepth) {
-    live = depthTestLanes(state.depth, attachments.depth, layout, depth, live);
+    live = depthTestLanes(state.depth, attachments.depth, batch, layout, depth, live);
     if (none(live)) return;
   }
 
@@ -182,11 +211,11 @@ void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const A
     live = live && !out.discarded;
     const Lanes finalDepth =
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
-    live = depthTestLanes(state.depth, attachments.depth, layout, finalDepth, live);
+    live = depthTestLanes(state.depth, attachments.depth, batch, layout, finalDepth, live);
   }
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return;
-  writeColorLanes(attachments, state, out.color, layout, live);
+  writeColorLanes(attachments, state, out.color, batch, layout, live);
 }
 
 }  // namespace softgpu::detail
