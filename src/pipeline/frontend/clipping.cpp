@@ -87,15 +87,16 @@ void clipTriangle(const ClipVertex (&triangle)[3], int floats, const ClipPlanes&
 }
 
 bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1) {
-  // Each boundary as dot(plane, p) >= 0; the segment is p(t) = a + t (b - a).
-  const vec4 planes[6] = {
+  // Each boundary as dot(plane, p) + offset >= 0; the segment is p(t) = a + t (b - a).
+  const vec4 planes[7] = {
       range == ClipDepthRange::ZeroToOne ? vec4{0, 0, 1, 0} : vec4{0, 0, 1, 1},
-      {0, 0, -1, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1},
+      {0, 0, -1, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}, {0, 0, 0, 1},
   };
+  const float offsets[7] = {0, 0, 0, 0, 0, 0, -kMinClipW};
   t0 = 0.0f;
   t1 = 1.0f;
-  for (const vec4& plane : planes) {
-    const float da = dot(plane, a), db = dot(plane, b);
+  for (int p = 0; p < 7; ++p) {
+    const float da = dot(planes[p], a) + offsets[p], db = dot(planes[p], b) + offsets[p];
     if (da < 0.0f && db < 0.0f) return false;
     if (da >= 0.0f && db >= 0.0f) continue;
     const float t = da / (da - db);
@@ -108,7 +109,7 @@ bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, flo
 
 bool pointInsideViewVolume(const vec4& p, ClipDepthRange range) {
   const float zMin = range == ClipDepthRange::ZeroToOne ? 0.0f : -p.w;
-  return p.w > 0.0f && p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= zMin && p.z <= p.w;
+  return p.w >= kMinClipW && p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= zMin && p.z <= p.w;
 }
 
 }  // namespace softgpu::detail
