@@ -41,6 +41,9 @@ class Queue {
 
  private:
   detail::Executor* executor_;
+  /// The last submission's state, reused when no fence holds it any more, so that a frame
+  /// in the steady state allocates nothing.
+  std::shared_ptr<detail::SubmissionState> recycled_;
 };
 
 }  // namespace softgpu

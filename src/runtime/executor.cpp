@@ -15,11 +15,13 @@ namespace {
 /// Checks a render target and returns its size.
 void validateTarget(const RenderTarget& t, int& width, int& height) {
   width = height = -1;
-  const auto take = [&](const Image* image, const std::string& name) {
+  // attachment: the color index, or -1 for depth (names are built only for a message).
+  const auto take = [&](const Image* image, int attachment) {
     if (width < 0) {
       width = image->width();
       height = image->height();
     } else if (image->width() != width || image->height() != height) {
+      const std::string name = attachment < 0 ? "the depth attachment" : "color attachment " + std::to_string(attachment);
       throw ApiError("beginRendering: " + name + " is " + std::to_string(image->width()) + "x" +
                      std::to_string(image->height()) + ", other attachments are " + std::to_string(width) + "x" +
                      std::to_string(height));
@@ -32,13 +34,13 @@ void validateTarget(const RenderTarget& t, int& width, int& height) {
     if (isDepthFormat(t.color[i]->format()))
       throw ApiError("beginRendering: color attachment " + std::to_string(i) + " has depth format " +
                      std::string(formatName(t.color[i]->format())));
-    take(t.color[i], "color attachment " + std::to_string(i));
+    take(t.color[i], i);
   }
   if (t.depth) {
     if (!isDepthFormat(t.depth->format()))
       throw ApiError("beginRendering: the depth attachment has color format " +
                      std::string(formatName(t.depth->format())));
-    take(t.depth, "the depth attachment");
+    take(t.depth, -1);
   }
   if (width < 0) throw ApiError("beginRendering: the render target has no attachment");
 }

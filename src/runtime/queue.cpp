@@ -16,7 +16,13 @@ struct SubmissionState {
 
 Fence Queue::submit(const CommandBuffer& commands) {
   Fence fence;
-  fence.state_ = std::make_shared<detail::SubmissionState>();
+  if (recycled_ && recycled_.use_count() == 1) {
+    fence.state_ = std::move(recycled_);
+    fence.state_->done = false;
+  } else {
+    fence.state_ = std::make_shared<detail::SubmissionState>();
+  }
+  recycled_ = fence.state_;
   executor_->execute(commands, fence.state_->drawStatistics, fence.state_->timings);
   fence.state_->done = true;
   return fence;

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the unit tests with sanitizers and runs them:
+#   address,undefined: every unit test (softgpu_tests);
+#   thread: the tests that run several worker threads (the determinism and thread tests).
+# The llvmpipe oracle and CLI tests run in scripts/test.sh only: OSMesa's own allocations
+# are not ours to check, and the CLI tests exercise the same library code.
+# Usage: scripts/sanitize.sh [address|thread]...   (default: both)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install-deps.sh"
+kinds=("$@")
+((${#kinds[@]})) || kinds=(address thread)
+for kind in "${kinds[@]}"; do
+  case "$kind" in
+    address) flags="address,undefined"; filter="*" ;;
+    thread) flags="thread"; filter="*Thread*:*Determinis*:*Parallel*" ;;
+    *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
+  esac
+  build="$root/build/sanitize-$kind"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGPU_SANITIZE="$flags" \
+        -DSOFTGPU_BUILD_BENCH=OFF > /dev/null
+  cmake --build "$build" -j"$(nproc)" --target softgpu_tests
+  echo "== softgpu_tests under -fsanitize=$flags (filter $filter)"
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 TSAN_OPTIONS=halt_on_error=1 \
+    "$build/tests/softgpu_tests" --gtest_filter="$filter" --gtest_brief=1
+done
