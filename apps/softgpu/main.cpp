@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "export_command.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -20,12 +21,15 @@ int runCommandLine(int argc, char** argv) {
   app.set_version_flag("--version", kVersion);
   softgpu::cli::RenderOptions renderOptions;
   const CLI::App& render = softgpu::cli::addRenderCommand(app, renderOptions);
+  softgpu::cli::ExportOptions exportOptions;
+  const CLI::App& exportModel = softgpu::cli::addExportCommand(app, exportOptions);
   try {
     app.parse(argc, argv);
     if (render.parsed()) return softgpu::cli::runRender(renderOptions);
+    if (exportModel.parsed()) return softgpu::cli::runExport(exportOptions);
   } catch (const CLI::ParseError& e) {
     // CLI11 prints --help and --version (its exit code 0) and formats usage errors, also those
-    // runRender finds once the model is loaded.
+    // runRender and runExport find once the model is known.
     return app.exit(e) == 0 ? 0 : kUsageError;
   }
   // Not CLI11's require_subcommand: with it, an unknown subcommand would be reported as a

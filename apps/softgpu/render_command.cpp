@@ -11,16 +11,14 @@
 #include <span>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "model_source.hpp"
 #include "png_output.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/math/condition.hpp"
 #include "softgpu/math/projection.hpp"
-#include "softgpu/scene/builtin_models.hpp"
-#include "softgpu/scene/obj_loader.hpp"
 #include "stats_json.hpp"
 
 namespace softgpu::cli {
@@ -56,8 +54,6 @@ template <class Names> std::string joined(const Names& names, std::string_view s
   return list;
 }
 
-std::string builtinNameList() { return joined(builtinModelNames(), ", "); }
-
 std::string text(float value) {
   std::ostringstream out;
   out << value;
@@ -76,18 +72,6 @@ CLI::Option* addParsedOption(CLI::App& cmd, const std::string& name, Out& out, P
           name, [&out, parse](const std::string& value) { out = parse(value); }, help)
       ->check(validatorFor([parse](std::string_view value) { parse(value); }))
       ->type_name(typeName);
-}
-
-/// The model given on the command line: a file when one exists at that path, else a built-in.
-Mesh loadModel(const std::string& model) {
-  if (model.empty()) return makeTeapot();
-  std::error_code error;
-  const bool isFile = fs::exists(model, error);
-  if (error) throw std::runtime_error("cannot read model " + model + ": " + error.message());
-  if (isFile) return loadObj(model);
-  if (std::optional<Mesh> mesh = makeBuiltinModel(model)) return *std::move(mesh);
-  throw std::runtime_error("cannot load model " + model + ": no such file, and not a built-in model (" +
-                           builtinNameList() + ")");
 }
 
 fs::path outputPath(const RenderOptions& o) {
@@ -143,18 +127,30 @@ void warnIfIllConditioned(const Camera& camera, int width, int height) {
               << condition << "), so vertex positions lose precision; is --fov very small?\n";
 }
 
-std::vector<double> renderTimedFrames(MeshRenderer& renderer, int repeat) {
-  const auto timeFrame = [&renderer] {
+/// Wall time and stage times of each measured frame.
+struct FrameTimes {
+  std::vector<double> frameMs;
+  std::vector<StageTimings> stageMs;
+};
+
+FrameTimes renderTimedFrames(MeshRenderer& renderer, int repeat) {
+  FrameTimes times;
+  const auto timeFrame = [&renderer, &times] {
     const auto start = std::chrono::steady_clock::now();
     renderer.renderFrame();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    times.frameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    times.stageMs.push_back(renderer.stageTimings());
   };
-  const double first = timeFrame();
+  timeFrame();
   // The first frame warms caches and the thread pool; it is the measurement only if it is alone.
-  if (repeat == 0) return {first};
-  std::vector<double> frameMs;
-  for (int i = 0; i < repeat; ++i) frameMs.push_back(timeFrame());
-  return frameMs;
+  if (repeat == 0) return times;
+  times.frameMs.clear();
+  times.stageMs.clear();
+  times.frameMs.reserve(static_cast<std::size_t>(repeat));
+  times.stageMs.reserve(static_cast<std::size_t>(repeat));
+  for (int i = 0; i < repeat; ++i) timeFrame();
+  return times;
 }
 
 std::span<const std::byte> depthBytes(const std::vector<float>& depth) {
@@ -250,7 +246,7 @@ int runRender(const RenderOptions& o) {
 
   Device device{DeviceOptions{.threads = o.threads}};
   MeshRenderer renderer(device, mesh, settings);
-  const std::vector<double> frameMs = renderTimedFrames(renderer, o.repeat);
+  const FrameTimes times = renderTimedFrames(renderer, o.repeat);
 
   // Both files are complete on disk before either replaces its target.
   AtomicFile png(output);
@@ -270,7 +266,8 @@ int runRender(const RenderOptions& o) {
   log << "wrote " << output.string() << " (" << size << ")\n";
   if (depth) log << "wrote " << o.depthOut << " (" << size << " float32 depth)\n";
   if (o.stats) {
-    std::cout << formatStatsJson({.frameMs = frameMs,
+    std::cout << formatStatsJson({.frameMs = times.frameMs,
+                                  .stageMs = times.stageMs,
                                   .width = settings.width,
                                   .height = settings.height,
                                   .triangles = mesh.triangleCount(),

@@ -44,6 +44,13 @@ std::string formatStatsJson(const StatsReport& r) {
   field("median_ms", milliseconds(median(r.frameMs)));
   field("min_ms", milliseconds(*minMs));
   field("max_ms", milliseconds(*maxMs));
+  std::vector<double> frontendMs, backendMs;
+  for (const StageTimings& t : r.stageMs) {
+    frontendMs.push_back(t.frontendMs);
+    backendMs.push_back(t.backendMs);
+  }
+  field("frontend_ms", milliseconds(frontendMs.empty() ? 0.0 : median(std::move(frontendMs))));
+  field("backend_ms", milliseconds(backendMs.empty() ? 0.0 : median(std::move(backendMs))));
   field("width", std::to_string(r.width));
   field("height", std::to_string(r.height));
   field("triangles", std::to_string(r.triangles));

@@ -1,5 +1,6 @@
-// The one-line JSON report of `softgpu render --stats`: frame times, the frame's size and
-// work, and the pipeline statistics of the last frame, in lpref's style (snake_case fields) so
+// The one-line JSON report of `softgpu render --stats`: frame times (whole frames and their
+// frontend and backend halves), the frame's size and work, and the pipeline statistics of the
+// last frame, in lpref's style (snake_case fields) so
 // that the two programs' lines can be compared side by side.
 #pragma once
 
@@ -14,6 +15,9 @@ namespace softgpu::cli {
 
 struct StatsReport {
   std::vector<double> frameMs;  ///< wall time of each timed frame; not empty
+  /// Frontend and backend time of each timed frame (MeshRenderer::stageTimings), one entry
+  /// per entry of frameMs.
+  std::vector<StageTimings> stageMs;
   int width = 0;
   int height = 0;
   std::size_t triangles = 0;
@@ -22,8 +26,10 @@ struct StatsReport {
   PipelineStatistics statistics;
 };
 
-/// {"frames":N,"median_ms":...,"min_ms":...,"max_ms":...,"width":...,"height":...,
-///  "triangles":...,"threads":...,"shading":"...","vertices_in":...,...} without a newline.
+/// {"frames":N,"median_ms":...,"min_ms":...,"max_ms":...,"frontend_ms":...,"backend_ms":...,
+///  "width":...,"height":...,"triangles":...,"threads":...,"shading":"...","vertices_in":...,...}
+/// without a newline. frontend_ms and backend_ms are medians over the timed frames, each taken
+/// on its own (so they need not add up to the median of the sums).
 std::string formatStatsJson(const StatsReport& report);
 
 }  // namespace softgpu::cli

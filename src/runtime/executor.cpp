@@ -48,7 +48,7 @@ void validateTarget(const RenderTarget& t, int& width, int& height) {
 }  // namespace
 
 Executor::Executor(int threads, int tileSize)
-    : pool_(threads), tileSize_(tileSize), arenas_(std::make_unique<FrameArena[]>(pool_.size())) {
+    : pool_(threads), tileSize_(tileSize) {
   countersByWorker_.resize(pool_.size());
 }
 
@@ -93,7 +93,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
     } else if (const auto* ib = std::get_if<command::BindIndexBuffer>(&c)) {
       indices = {ib->buffer->data() + ib->offset, ib->buffer->size() - ib->offset, ib->type};
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
-      auto* context = new (arenas_[0].allocate<DrawContext>()) DrawContext;
+      auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
       context->state = &pipeline->state();
       context->kernels = &pipeline->kernels();
       context->shader = uniforms;
@@ -104,7 +104,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       input.fetch.streams = streams;
       input.params = *draw;
       input.indices = indices;
-      FrontendTarget target{std::span(arenas_.get(), pool_.size()), bins_, pool_, width, height};
+      FrontendTarget target{arena_, bins_, pool_, width, height};
       const Clock::time_point start = Clock::now();
       runDrawFrontend(input, target, drawStatistics[drawIndex]);
       timings.frontendMs += millisecondsSince(start);
@@ -128,7 +128,7 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
       counters[d] = {};
     }
   }
-  for (int w = 0; w < pool_.size(); ++w) arenas_[w].reset();
+  arena_.reset();
 }
 
 }  // namespace softgpu::detail

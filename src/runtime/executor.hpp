@@ -26,7 +26,7 @@ class Executor {
 
   ThreadPool pool_;
   int tileSize_;
-  std::unique_ptr<FrameArena[]> arenas_;  ///< one per worker; arena 0 is the submitting thread's
+  FrameArena arena_;  ///< per-pass data of the submitting thread (draw contexts, shaded vertices)
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
 };

@@ -15,7 +15,7 @@ namespace softgpu::detail {
 
 class FrameArena {
  public:
-  FrameArena() = default;
+  explicit FrameArena(std::size_t blockSize = 1 << 20) : blockSize_(blockSize) {}
   FrameArena(const FrameArena&) = delete;
   FrameArena& operator=(const FrameArena&) = delete;
 
@@ -29,8 +29,8 @@ class FrameArena {
     size = std::max<std::size_t>(size, 1);
     while (true) {
       if (current_ == blocks_.size()) {
-        blocks_.push_back(Block{std::make_unique<std::byte[]>(std::max(kBlockSize, size + alignment)),
-                                std::max(kBlockSize, size + alignment)});
+        const std::size_t blockSize = std::max(blockSize_, size + alignment);
+        blocks_.push_back(Block{std::make_unique<std::byte[]>(blockSize), blockSize});
       }
       Block& b = blocks_[current_];
       const auto base = reinterpret_cast<std::uintptr_t>(b.memory.get());
@@ -60,7 +60,7 @@ class FrameArena {
   }
 
  private:
-  static constexpr std::size_t kBlockSize = 1 << 20;
+  std::size_t blockSize_;
   struct Block {
     std::unique_ptr<std::byte[]> memory;
     std::size_t size;

@@ -1,5 +1,6 @@
 // End-to-end tests of `softgpu render --repeat N --stats`: one JSON line on stdout with the
-// frame times, the frame's size and work, and the last frame's pipeline statistics.
+// frame times (and their frontend and backend parts), the frame's size and work, and the last
+// frame's pipeline statistics.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -72,6 +73,16 @@ TEST_F(CliTest, StatsPrintOneJsonLineWithTimesSizeAndPipelineStatistics) {
   EXPECT_GE(minimum, 0.0);
   EXPECT_LE(minimum, median);
   EXPECT_LE(median, maximum);
+  // Medians of each frame's frontend and backend times. The executor times the two one after
+  // the other inside the frame, so each frame's sum is at most its frame time. With an odd
+  // number of frames some frame has both parts at or above their medians (two majorities of
+  // the frames meet), so the sum of the medians is at most that frame's time: at most max_ms.
+  // (No timing assertion: this holds however slow the machine is. 0.002 allows for the
+  // rounding of each printed value to 0.001 ms.)
+  const double frontend = number("frontend_ms"), backend = number("backend_ms");
+  EXPECT_GE(frontend, 0.0);
+  EXPECT_GE(backend, 0.0);
+  EXPECT_LE(frontend + backend, maximum + 0.002) << line;
   EXPECT_EQ(number("width"), 96);
   EXPECT_EQ(number("height"), 64);
   EXPECT_EQ(number("triangles"), 12);  // the cube's six faces
@@ -87,7 +98,7 @@ TEST_F(CliTest, StatsPrintOneJsonLineWithTimesSizeAndPipelineStatistics) {
   EXPECT_GT(number("primitives_rasterized"), 0);
   EXPECT_GT(number("fragments_shaded"), 0);
   EXPECT_GT(number("depth_test_passes"), 0);
-  EXPECT_EQ(json->size(), 18u) << line;
+  EXPECT_EQ(json->size(), 20u) << line;
 }
 
 TEST_F(CliTest, StatsWithoutRepeatTimeTheOneFrame) {

@@ -136,6 +136,30 @@ TEST(PipelineDepth, TestWithoutDepthAttachmentPassesEverything) {
   EXPECT_EQ(f.countNot(vec4{0, 0, 0, 0}), (kAx1 - kAx0) * (kAy1 - kAy0));
 }
 
+TEST(PipelineDepth, OddSizedTargetsTouchOnlyCoveredTexels) {
+  // 37 x 23 targets: a quad at the last column reaches one texel past the row. Drawing only
+  // the last column (depth 0.25 over a cleared 1.0, Less) must leave column 0 of every row,
+  // where a stray write of the quad's outer corner would land, untouched, for D32F and D16
+  // depth and for RGBA8 and RGBA32F color.
+  const int w = 37, h = 23;
+  for (Format depthFormat : {Format::D32_FLOAT, Format::D16_UNORM})
+    for (Format colorFormat : {Format::RGBA8_UNORM, Format::RGBA32_FLOAT}) {
+      const std::vector<Vertex> column = {
+          {windowToClip(36.0, -1.0, w, h, 0.25), {}}, {windowToClip(38.0, -1.0, w, h, 0.25), {}},
+          {windowToClip(38.0, 25.0, w, h, 0.25), {}}, {windowToClip(36.0, -1.0, w, h, 0.25), {}},
+          {windowToClip(38.0, 25.0, w, h, 0.25), {}}, {windowToClip(36.0, 25.0, w, h, 0.25), {}}};
+      TargetSpec spec = TargetSpec::sized(w, h, depthFormat);
+      spec.colorFormat = colorFormat;
+      const Frame f = drawVertices(sharedDevice(), spec, depthState(true, true, CompareOp::Less), IdShader{}, column);
+      const float quarter = depthFormat == Format::D16_UNORM ? 16384.0f / 65535.0f : 0.25f;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          ASSERT_EQ(f.depthAt(x, y), x == w - 1 ? quarter : 1.0f) << int(depthFormat) << " at " << x << "," << y;
+          ASSERT_EQ(f.at(x, y).x != 0.0f, x == w - 1) << int(colorFormat) << " at " << x << "," << y;
+        }
+    }
+}
+
 TEST(PipelineDepth, D16ComparesAtItsPrecision) {
   // 0.5 and 0.5 + 1e-6 are one D16 code (32768 = round(0.5 * 65535)) but two floats.
   const double za = 0.5, zb = 0.5 + 1e-6;

@@ -392,8 +392,9 @@ TEST(PipelineFillRule, SubPixelTriangles) {
 }
 
 TEST(PipelineFillRule, RandomTrianglesMatchExactReferenceOnEveryPixel) {
-  // Grid vertices up to 20 px outside the image (inside the guard band: not clipped), sizes
-  // from sub-pixel to larger than the image, both windings; at 16 px tiles and at 64.
+  // Grid vertices up to 20 px outside the image (inside the guard band: not clipped), a
+  // quarter of the triangles with every vertex on a pixel center, sizes from sub-pixel to
+  // larger than the image, both windings; at 16 px tiles and at 64.
   Device small(DeviceOptions{.threads = 2, .tileSize = 16});
   Rng rng(1234);
   std::vector<WindowTriangle> tris;
@@ -404,11 +405,28 @@ TEST(PipelineFillRule, RandomTrianglesMatchExactReferenceOnEveryPixel) {
     for (auto& v : t.v) {
       v = c + dvec2{rng.uniform(-size, size), rng.uniform(-size, size)};
       v = {std::clamp(std::round(v.x * 256) / 256, -20.0, kW + 20.0), std::clamp(std::round(v.y * 256) / 256, -20.0, kH + 20.0)};
+      if (i % 4 == 3) v = {std::floor(v.x) + 0.5, std::floor(v.y) + 0.5};  // on pixel centers
     }
     tris.push_back(t);
   }
   expectEachMatchesReference(sharedDevice(), tris, kW, kH, "tile 64");
   expectEachMatchesReference(small, tris, kW, kH, "tile 16");
+}
+
+TEST(PipelineFillRule, OddSizedTargetsMatchTheReference) {
+  // 37 x 23: partial 8x8 blocks and 2x2 quads at the right and bottom edges. Grid vertices
+  // are 1/512 px from any snap tie, so the inexact clip positions of a non-power-of-two
+  // target still snap to the intended points.
+  const int w = 37, h = 23;
+  Rng rng(8);
+  std::vector<WindowTriangle> tris;
+  for (int i = 0; i < 120; ++i) {
+    WindowTriangle t;
+    for (auto& v : t.v) v = randomGridPoint(rng, -6, 43);
+    if (i % 3 == 0) t.v[0] = {w - 0.5, h - 0.5};  // a vertex on the last pixel's center
+    tris.push_back(t);
+  }
+  expectEachMatchesReference(sharedDevice(), tris, w, h, "37x23");
 }
 
 TEST(PipelineFillRule, ArbitraryFloatVerticesSnapLikeTheReference) {

@@ -329,6 +329,25 @@ TEST(PipelineInterpolation, FlatKeepsTheProvokingValueWhenItsVertexIsClipped) {
   expectFlatValues(Topology::TriangleList, v, [](int) { return 1.0f; }, 1);
 }
 
+TEST(PipelineInterpolation, LinesInterpolatePerspectiveCorrectlyOrLinearly) {
+  // From w = 1 to w = 4 along a horizontal line: at screen parameter t the perspective
+  // weight of the far end is (t / 4) / ((1 - t) + t / 4); noperspective takes t itself.
+  const std::vector<Vertex> line = {{windowToClip(4.5, 20.5, kW, kH, 0.5, 1.0), vec4{0, 0, 0, 0}},
+                                    {windowToClip(52.5, 20.5, kW, kH, 0.5, 4.0), vec4{1, 10, -2, 0}}};
+  const Frame persp = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), standardState(Topology::LineList),
+                                   AttributeShader{}, line);
+  const Frame linear = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH), standardState(Topology::LineList),
+                                    AttributeShaderT<Interpolation::NoPerspective>{}, line);
+  for (int x = 4; x < 52; ++x) {
+    const double t = (x + 0.5 - 4.5) / 48.0;
+    const double p = (t / 4) / ((1 - t) + t / 4);
+    EXPECT_NEAR(persp.at(x, 20).x, p, 1e-5) << "column " << x;
+    EXPECT_NEAR(persp.at(x, 20).y, 10 * p, 1e-4) << "column " << x;
+    EXPECT_NEAR(linear.at(x, 20).x, t, 1e-5) << "column " << x;
+    EXPECT_NEAR(linear.at(x, 20).z, -2 * t, 1e-5) << "column " << x;
+  }
+}
+
 // --- fragCoord -------------------------------------------------------------------------------
 
 TEST(PipelineInterpolation, FragCoordIsPixelCenterWindowDepthAndInverseW) {

@@ -65,20 +65,6 @@ inline void storeQuads(Image& image, const QuadBatch& batch, const std::uint32_t
   }
 }
 
-inline LaneMask compareDepthLanes(CompareOp op, const Lanes& fragment, const Lanes& stored) {
-  switch (op) {
-    case CompareOp::Never: return LaneMask(false);
-    case CompareOp::Less: return fragment < stored;
-    case CompareOp::Equal: return fragment == stored;
-    case CompareOp::LessOrEqual: return fragment <= stored;
-    case CompareOp::Greater: return fragment > stored;
-    case CompareOp::NotEqual: return fragment != stored;
-    case CompareOp::GreaterOrEqual: return fragment >= stored;
-    case CompareOp::Always: return LaneMask(true);
-  }
-  return LaneMask(false);
-}
-
 /// Depth test (and write, when it passes and writing is on) of the live lanes against the
 /// depth attachment; returns the lanes that passed. D32F runs lane-parallel; D16 compares
 /// at its own precision (Vulkan: depth is converted to the attachment format first).
@@ -88,7 +74,7 @@ inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const
   if (depthImage->format() == Format::D32_FLOAT) {
     alignas(64) std::uint32_t stored[kLaneCount];
     loadQuads(*depthImage, batch, stored);
-    live = live && compareDepthLanes(state.compareOp, depth, std::bit_cast<Lanes>(stored));
+    live = live && compareDepth(state.compareOp, depth, std::bit_cast<Lanes>(stored));
     if (state.writeEnable) {
       const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
       storeQuads(*depthImage, batch, values.data(), live);

@@ -94,13 +94,12 @@ VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
 constexpr std::uint32_t kVerticesPerTask = 2048;
 constexpr std::uint32_t kPrimitivesPerChunk = 2048;
 
-/// Clips, sets up and bins primitives into one chunk of the bins, allocating from one
-/// worker's arena.
+/// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
-  PrimitiveProcessor(const DrawInput& in, const FrontendTarget& target, FrameArena& arena, int chunk,
-                     PipelineStatistics& stats)
-      : draw_(*in.draw), state_(*in.draw->state), arena_(arena), bins_(target.bins), chunk_(chunk), stats_(stats),
+  PrimitiveProcessor(const DrawInput& in, const FrontendTarget& target, int chunk, PipelineStatistics& stats)
+      : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
+        chunk_(chunk), stats_(stats),
         floats_(in.draw->kernels->varyingFloats),
         viewport_(makeViewportTransform(state_, target.width, target.height)) {
     const Viewport vp = state_.viewport.value_or(Viewport{0, 0, float(target.width), float(target.height), 0, 1});
@@ -227,7 +226,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const command::Draw& d = in.params;
   if (d.count == 0 || d.instanceCount == 0) return;
   const PipelineState& state = *in.draw->state;
-  FrameArena& mainArena = target.arenas[0];
+  FrameArena& mainArena = target.arena;
   const VertexSlots slots = collectVertices(in, mainArena);
   const std::size_t stride = 4 + static_cast<std::size_t>(in.draw->kernels->varyingFloats);
   const std::uint32_t primitives = primitiveCount(state.topology, d.count);
@@ -249,8 +248,8 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
 
     const int firstChunk = target.bins.addChunks(chunks);
     std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
-    target.pool.parallelFor(chunks, [&](int chunk, int worker) {
-      PrimitiveProcessor processor(in, target, target.arenas[worker], firstChunk + chunk, chunkStats[chunk]);
+    target.pool.parallelFor(chunks, [&](int chunk, int) {
+      PrimitiveProcessor processor(in, target, firstChunk + chunk, chunkStats[chunk]);
       const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
       const std::uint32_t end = std::min(primitives, (chunk + 1) * kPrimitivesPerChunk);
       for (std::uint32_t i = chunk * kPrimitivesPerChunk; i < end; ++i) {

@@ -28,10 +28,10 @@ struct DrawInput {
   IndexSource indices;  ///< used when params.indexed
 };
 
-/// Where the frontend works: one arena per worker of the pool (arena 0 belongs to the
-/// calling thread), the pass's bins and the target size.
+/// Where the frontend works: the pass's arena (for per-draw data, used by the calling thread
+/// only), its bins (which own the primitives), the workers and the target size.
 struct FrontendTarget {
-  std::span<FrameArena> arenas;
+  FrameArena& arena;
   TileBins& bins;
   ThreadPool& pool;
   int width = 0, height = 0;

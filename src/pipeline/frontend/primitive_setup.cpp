@@ -72,7 +72,13 @@ void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int
   last = static_cast<std::int32_t>(floorDiv(hi - half, kSubpixelScale));
 }
 
-void clipBoundsToViewport(RasterPrimitive& p, const ViewportTransform& vp) {
+/// Sets the primitive's pixel bounds to [x0, x1] x [y0, y1] within the viewport's pixels.
+void setBounds(RasterPrimitive& p, std::int32_t x0, std::int32_t x1, std::int32_t y0, std::int32_t y1,
+               const ViewportTransform& vp) {
+  p.minX = x0;
+  p.maxX = x1;
+  p.minY = y0;
+  p.maxY = y1;
   p.minX = std::max(p.minX, vp.x0);
   p.minY = std::max(p.minY, vp.y0);
   p.maxX = std::min(p.maxX, vp.x1 - 1);
@@ -132,11 +138,7 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
   std::int32_t x0, x1, y0, y1;
   sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1);
   sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1);
-  out.minX = x0;
-  out.maxX = x1;
-  out.minY = y0;
-  out.maxY = y1;
-  clipBoundsToViewport(out, vp);
+  setBounds(out, x0, x1, y0, y1, vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
 
   // Screen-linear barycentrics lambda_i = E_i(p) / area, planes in pixels relative to vertex 0
@@ -178,11 +180,10 @@ SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const 
   out.lineY0 = static_cast<float>(y0);
   out.lineX1 = static_cast<float>(x1);
   out.lineY1 = static_cast<float>(y1);
-  out.minX = static_cast<std::int32_t>(std::floor(std::min(x0, x1)));
-  out.maxX = static_cast<std::int32_t>(std::floor(std::max(x0, x1)));
-  out.minY = static_cast<std::int32_t>(std::floor(std::min(y0, y1)));
-  out.maxY = static_cast<std::int32_t>(std::floor(std::max(y0, y1)));
-  clipBoundsToViewport(out, vp);
+  setBounds(out, static_cast<std::int32_t>(std::floor(std::min(x0, x1))),
+            static_cast<std::int32_t>(std::floor(std::max(x0, x1))),
+            static_cast<std::int32_t>(std::floor(std::min(y0, y1))),
+            static_cast<std::int32_t>(std::floor(std::max(y0, y1))), vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
 
   // The parameter t along the segment, t = ((p - p0) . d) / |d|^2, is linear in window space.
@@ -216,11 +217,7 @@ SetupResult setupPoint(const SetupVertex& v, const DrawContext& draw, const View
   std::int32_t x0, x1, y0, y1;
   sampleRange(w.x - half, w.x + half - 1, x0, x1);
   sampleRange(w.y - half, w.y + half - 1, y0, y1);
-  out.minX = x0;
-  out.maxX = x1;
-  out.minY = y0;
-  out.maxY = y1;
-  clipBoundsToViewport(out, vp);
+  setBounds(out, x0, x1, y0, y1, vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
   out.refX = static_cast<float>(static_cast<double>(w.x) / kSubpixelScale);
   out.refY = static_cast<float>(static_cast<double>(w.y) / kSubpixelScale);

@@ -22,7 +22,11 @@ int TileBins::addChunks(int count) {
   const int first = chunksUsed_;
   chunksUsed_ += count;
   if (static_cast<int>(chunks_.size()) < chunksUsed_) chunks_.resize(chunksUsed_);
+  // A chunk's primitives take about 0.5 MiB; smaller blocks keep idle chunks cheap.
+  constexpr std::size_t kChunkArenaBlock = 128 * 1024;
+  while (static_cast<int>(arenas_.size()) < chunksUsed_) arenas_.push_back(std::make_unique<FrameArena>(kChunkArenaBlock));
   for (int c = first; c < chunksUsed_; ++c) {
+    arenas_[c]->reset();
     if (static_cast<int>(chunks_[c].size()) < tileCount()) chunks_[c].resize(tileCount());
     for (auto& bin : chunks_[c]) bin.clear();
   }

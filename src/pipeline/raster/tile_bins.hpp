@@ -5,7 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
+
+#include "runtime/frame_arena.hpp"
 
 #include "softgpu/detail/raster_primitive.hpp"
 #include "softgpu/pipeline_state.hpp"
@@ -18,6 +21,8 @@ class TileBins {
   void configure(int width, int height, int tileSize);
   /// Reserves `count` new chunks after those already used in this pass; returns the first.
   int addChunks(int count);
+  /// Storage for the primitives of a chunk, reset with the bins.
+  FrameArena& chunkArena(int chunk) { return *arenas_[chunk]; }
   /// Appends the primitive to every tile its pixel bounds touch, in the given chunk.
   void insert(int chunk, const RasterPrimitive* primitive);
 
@@ -37,6 +42,7 @@ class TileBins {
   int tilesX_ = 0, tilesY_ = 0;
   int chunksUsed_ = 0;
   std::vector<std::vector<std::vector<const RasterPrimitive*>>> chunks_;  // [chunk][tile]
+  std::vector<std::unique_ptr<FrameArena>> arenas_;                      // [chunk]
 };
 
 }  // namespace softgpu::detail
