@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the unit tests with sanitizers and runs them:
 #   address,undefined: every unit test (softgpu_tests);
-#   thread: the tests that run several worker threads (the determinism and thread tests).
+#   thread: the tests that render with several worker threads (PipelineApi.Thread*, which
+#           compares 1, 2, 3 and 8 threads, and PipelineAllocation, which renders with 2).
 # The llvmpipe oracle and CLI tests run in scripts/test.sh only: OSMesa's own allocations
 # are not ours to check, and the CLI tests exercise the same library code.
 # Usage: scripts/sanitize.sh [address|thread]...   (default: both)
@@ -13,7 +14,7 @@ kinds=("$@")
 for kind in "${kinds[@]}"; do
   case "$kind" in
     address) flags="address,undefined"; filter="*" ;;
-    thread) flags="thread"; filter="*Thread*:*Determinis*:*Parallel*" ;;
+    thread) flags="thread"; filter="PipelineApi.Thread*:PipelineAllocation.*" ;;
     *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
   esac
   build="$root/build/sanitize-$kind"
