@@ -30,13 +30,23 @@ bool offsetsFit32(const std::int64_t (&stepX)[3], const std::int64_t (&stepY)[3]
   return true;
 }
 
+/// Column and row of each pixel of a block, per vector of lanes.
+struct PixelPattern {
+  std::array<LaneInts, kVectorsPerBlock> column, row;
+  PixelPattern() {
+    for (int v = 0; v < kVectorsPerBlock; ++v) {
+      column[v] = LaneInts([v](int lane) { return (v * kLaneCount + lane) % kBlockSize; });
+      row[v] = LaneInts([v](int lane) { return (v * kLaneCount + lane) / kBlockSize; });
+    }
+  }
+};
+
 void makeOffsets(const std::int64_t (&stepX)[3], const std::int64_t (&stepY)[3], BlockOffsets& o) {
-  for (int e = 0; e < 3; ++e)
-    for (int v = 0; v < kVectorsPerBlock; ++v)
-      o.edge[e][v] = LaneInts([&](int lane) {
-        const int p = v * kLaneCount + lane;
-        return static_cast<std::int32_t>((p % kBlockSize) * stepX[e] + (p / kBlockSize) * stepY[e]);
-      });
+  static const PixelPattern pattern;
+  for (int e = 0; e < 3; ++e) {
+    const LaneInts sx(static_cast<std::int32_t>(stepX[e])), sy(static_cast<std::int32_t>(stepY[e]));
+    for (int v = 0; v < kVectorsPerBlock; ++v) o.edge[e][v] = pattern.column[v] * sx + pattern.row[v] * sy;
+  }
 }
 
 /// Coverage of a block from 32-bit lanes; only edges that cross the block are tested.
