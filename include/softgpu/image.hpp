@@ -13,7 +13,7 @@ namespace softgpu {
 
 class Image {
  public:
-  /// Largest accepted width or height; larger requests throw std::invalid_argument.
+  /// Largest accepted width or height; larger (or non-positive) sizes throw ApiError.
   static constexpr int kMaxDimension = 16384;
 
   Image() = default;

@@ -60,7 +60,8 @@ template <class F, class V> struct FragmentInput {
 /// What a fragment shader writes: `Colors` colors (one per attachment from attachment 0),
 /// optionally depth (only read when the shader declares writesDepth), and which lanes it
 /// discards. A shader writing several attachments declares `static constexpr int
-/// colorOutputs = N` and takes FragmentOutput<F, N>.
+/// colorOutputs = N` and takes FragmentOutput<F, N>; writing color[k] for k >= N is out of
+/// bounds (the sanitizer builds, with _GLIBCXX_ASSERTIONS, catch it).
 template <class F, int Colors = 1> struct FragmentOutput {
   static_assert(Colors >= 1 && Colors <= kMaxColorAttachments);
   std::array<vec4T<F>, Colors> color{};

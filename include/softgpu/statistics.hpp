@@ -11,8 +11,10 @@ struct PipelineStatistics {
   std::uint64_t primitivesIn = 0;              ///< primitives assembled from the topology
   std::uint64_t primitivesInvalid = 0;         ///< skipped: a NaN or infinite clip position
   std::uint64_t primitivesClipped = 0;         ///< cut by a clip plane (near, far or guard band)
-  std::uint64_t primitivesCulled = 0;          ///< discarded: outside the view volume, back/front-facing, or zero area
-  std::uint64_t primitivesRasterized = 0;      ///< triangles, lines and points set up for rasterization (after clipping)
+  std::uint64_t primitivesCulled = 0;          ///< input primitives discarded whole: outside the view volume,
+                                               ///< back/front-facing, zero area or no pixel (at most primitivesIn)
+  std::uint64_t primitivesRasterized = 0;      ///< triangles, lines and points set up for rasterization (a clipped
+                                               ///< triangle may become several)
   std::uint64_t fragmentsShaded = 0;           ///< fragment shader invocations (covered pixels shaded)
   std::uint64_t depthTestPasses = 0;           ///< fragments that passed the depth test (all, when it is off)
 

@@ -119,7 +119,7 @@ class PrimitiveProcessor {
     }
     const std::uint32_t straddled = codes[0] | codes[1] | codes[2];
     if (!straddled) {
-      setupAndBinTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, a + 4, id);
+      if (!setupAndBinTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, a + 4, id)) ++stats_.primitivesCulled;
       return;
     }
     ++stats_.primitivesClipped;
@@ -133,11 +133,13 @@ class PrimitiveProcessor {
       ++stats_.primitivesCulled;
       return;
     }
+    bool anyRasterized = false;
     for (int i = 1; i + 1 < poly.count; ++i)
-      setupAndBinTriangle({{poly.position[0], poly.varyings[0]},
-                           {poly.position[i], poly.varyings[i]},
-                           {poly.position[i + 1], poly.varyings[i + 1]}},
-                          a + 4, id);
+      anyRasterized |= setupAndBinTriangle({{poly.position[0], poly.varyings[0]},
+                                            {poly.position[i], poly.varyings[i]},
+                                            {poly.position[i + 1], poly.varyings[i + 1]}},
+                                           a + 4, id);
+    if (!anyRasterized) ++stats_.primitivesCulled;
   }
 
   void line(std::uint32_t id, const float* a, const float* b) {
@@ -163,8 +165,7 @@ class PrimitiveProcessor {
       v[1] = {pa + (pb - pa) * t1, storage + kMaxVaryingFloats};
     }
     RasterPrimitive* prim = beginPrimitive();
-    finishPrimitive(setupLine(v, a + 4, draw_, viewport_, id, attributes_, *prim),
-                    prim);
+    if (!finishPrimitive(setupLine(v, a + 4, draw_, viewport_, id, attributes_, *prim), prim)) ++stats_.primitivesCulled;
   }
 
   void point(std::uint32_t id, const float* a) {
@@ -178,7 +179,8 @@ class PrimitiveProcessor {
       return;
     }
     RasterPrimitive* prim = beginPrimitive();
-    finishPrimitive(setupPoint({p, a + 4}, draw_, viewport_, state_.pointSize, id, attributes_, *prim), prim);
+    if (!finishPrimitive(setupPoint({p, a + 4}, draw_, viewport_, state_.pointSize, id, attributes_, *prim), prim))
+      ++stats_.primitivesCulled;
   }
 
  private:
@@ -191,20 +193,21 @@ class PrimitiveProcessor {
     return prim;
   }
 
-  void finishPrimitive(SetupResult result, RasterPrimitive* prim) {
+  /// Bins a primitive that setup kept, or frees it; returns whether it was kept.
+  bool finishPrimitive(SetupResult result, RasterPrimitive* prim) {
     if (result == SetupResult::Culled) {
-      ++stats_.primitivesCulled;
       arena_.rollback(mark_);
-      return;
+      return false;
     }
     ++stats_.primitivesRasterized;
     bins_.insert(chunk_, prim);
+    return true;
   }
 
-  void setupAndBinTriangle(const SetupVertex (&v)[3], const float* flatSource, std::uint32_t id) {
+  bool setupAndBinTriangle(const SetupVertex (&v)[3], const float* flatSource, std::uint32_t id) {
     RasterPrimitive* prim = beginPrimitive();
-    finishPrimitive(setupTriangle(v, flatSource, draw_, viewport_, state_.cullMode, state_.frontFace, id, attributes_, *prim),
-                    prim);
+    return finishPrimitive(
+        setupTriangle(v, flatSource, draw_, viewport_, state_.cullMode, state_.frontFace, id, attributes_, *prim), prim);
   }
 
   const DrawContext& draw_;
