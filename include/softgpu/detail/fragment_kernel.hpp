@@ -38,12 +38,14 @@ struct LaneLayout {
 /// past the batch read 0. Images keep a spare row, so a quad's far texels may lie past an edge.
 inline void loadQuads(const Image& image, const QuadBatch& batch, std::uint32_t* out) {
   const std::size_t pitch = image.rowPitch();
-  for (int q = 0; q < batch.count; ++q) {
+  // Bounded explicitly: g++ 12 cannot see that count <= kQuadsPerBatch and warns of overflow.
+  const int count = std::clamp(batch.count, 0, kQuadsPerBatch);
+  for (int q = 0; q < count; ++q) {
     const std::byte* row = image.texel(batch.x[q], batch.y[q]);
     std::memcpy(out + 4 * q, row, 8);
     std::memcpy(out + 4 * q + 2, row + pitch, 8);
   }
-  for (int lane = 4 * batch.count; lane < kLaneCount; ++lane) out[lane] = 0;
+  for (int lane = 4 * count; lane < kLaneCount; ++lane) out[lane] = 0;
 }
 
 /// Writes the live lanes' 32-bit texels back to their quads.
