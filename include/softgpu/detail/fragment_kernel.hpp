@@ -136,8 +136,10 @@ void writeColorLanes(const AttachmentSet& attachments, const PipelineState& stat
   }
 }
 
+// flatten: the shader and the lane math (std::experimental::simd's helpers, normalize, ...)
+// are inlined into the kernel; without it g++ leaves some as calls passing whole vectors.
 template <class S>
-void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
+[[gnu::flatten]] void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                     FragmentCounters& counters) {
   using VaryingsF = typename S::template Varyings<Lanes>;
   constexpr int kFloats = varyingFloatCount<S>();

@@ -134,7 +134,8 @@ template <class F> constexpr vec3T<F> cross(const vec3T<F>& a, const vec3T<F>& b
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class V> auto length(const V& v) { return sqrt(dot(v, v)); }
-template <class V> V normalize(const V& v) { return v / length(v); }
+/// One division and a multiply per component: cheaper than dividing each component.
+template <class V> V normalize(const V& v) { return v * (ScalarOf<V>(1.0f) / length(v)); }
 template <class F> vec3T<F> reflect(const vec3T<F>& i, const vec3T<F>& n) { return i - n * (F(2.0f) * dot(n, i)); }
 
 template <class F> constexpr bool operator==(const vec2T<F>& a, const vec2T<F>& b) requires std::is_arithmetic_v<F> {
