@@ -102,26 +102,30 @@ template <class F> constexpr mat3T<F> inverse(const mat3T<F>& m) {
                       r1.z * invDet, r2.x * invDet, r2.y * invDet, r2.z * invDet);
 }
 
-template <class F> constexpr F determinant(const mat4T<F>& m) {
-  // Laplace expansion by 2x2 minors of the first two and last two columns.
-  const F s0 = m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1), s1 = m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2);
-  const F s2 = m(0, 0) * m(1, 3) - m(1, 0) * m(0, 3), s3 = m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2);
-  const F s4 = m(0, 1) * m(1, 3) - m(1, 1) * m(0, 3), s5 = m(0, 2) * m(1, 3) - m(1, 2) * m(0, 3);
-  const F c5 = m(2, 2) * m(3, 3) - m(3, 2) * m(2, 3), c4 = m(2, 1) * m(3, 3) - m(3, 1) * m(2, 3);
-  const F c3 = m(2, 1) * m(3, 2) - m(3, 1) * m(2, 2), c2 = m(2, 0) * m(3, 3) - m(3, 0) * m(2, 3);
-  const F c1 = m(2, 0) * m(3, 2) - m(3, 0) * m(2, 2), c0 = m(2, 0) * m(3, 1) - m(3, 0) * m(2, 1);
-  return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-}
+namespace detail {
+/// The 2x2 minors of rows 0-1 (s) and rows 2-3 (c) of a 4x4 matrix: the Laplace expansion
+/// that both determinant() and inverse() are built from.
+template <class F> struct Minors2x2 {
+  F s0, s1, s2, s3, s4, s5, c0, c1, c2, c3, c4, c5;
+  constexpr explicit Minors2x2(const mat4T<F>& m)
+      : s0(m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1)), s1(m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2)),
+        s2(m(0, 0) * m(1, 3) - m(1, 0) * m(0, 3)), s3(m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2)),
+        s4(m(0, 1) * m(1, 3) - m(1, 1) * m(0, 3)), s5(m(0, 2) * m(1, 3) - m(1, 2) * m(0, 3)),
+        c0(m(2, 0) * m(3, 1) - m(3, 0) * m(2, 1)), c1(m(2, 0) * m(3, 2) - m(3, 0) * m(2, 2)),
+        c2(m(2, 0) * m(3, 3) - m(3, 0) * m(2, 3)), c3(m(2, 1) * m(3, 2) - m(3, 1) * m(2, 2)),
+        c4(m(2, 1) * m(3, 3) - m(3, 1) * m(2, 3)), c5(m(2, 2) * m(3, 3) - m(3, 2) * m(2, 3)) {}
+  constexpr F determinant() const { return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0; }
+};
+}  // namespace detail
+
+template <class F> constexpr F determinant(const mat4T<F>& m) { return detail::Minors2x2<F>(m).determinant(); }
 
 /// General 4x4 inverse by 2x2 sub-determinants (the same expansion as determinant()).
 template <class F> constexpr mat4T<F> inverse(const mat4T<F>& m) {
-  const F s0 = m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1), s1 = m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2);
-  const F s2 = m(0, 0) * m(1, 3) - m(1, 0) * m(0, 3), s3 = m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2);
-  const F s4 = m(0, 1) * m(1, 3) - m(1, 1) * m(0, 3), s5 = m(0, 2) * m(1, 3) - m(1, 2) * m(0, 3);
-  const F c5 = m(2, 2) * m(3, 3) - m(3, 2) * m(2, 3), c4 = m(2, 1) * m(3, 3) - m(3, 1) * m(2, 3);
-  const F c3 = m(2, 1) * m(3, 2) - m(3, 1) * m(2, 2), c2 = m(2, 0) * m(3, 3) - m(3, 0) * m(2, 3);
-  const F c1 = m(2, 0) * m(3, 2) - m(3, 0) * m(2, 2), c0 = m(2, 0) * m(3, 1) - m(3, 0) * m(2, 1);
-  const F invDet = F(1) / (s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0);
+  const detail::Minors2x2<F> k(m);
+  const F s0 = k.s0, s1 = k.s1, s2 = k.s2, s3 = k.s3, s4 = k.s4, s5 = k.s5;
+  const F c0 = k.c0, c1 = k.c1, c2 = k.c2, c3 = k.c3, c4 = k.c4, c5 = k.c5;
+  const F invDet = F(1) / k.determinant();
   mat4T<F> r;
   r(0, 0) = (m(1, 1) * c5 - m(1, 2) * c4 + m(1, 3) * c3) * invDet;
   r(0, 1) = (-m(0, 1) * c5 + m(0, 2) * c4 - m(0, 3) * c3) * invDet;
