@@ -30,7 +30,7 @@ class PipelineBase {
     std::type_index shaderType = typeid(void);
   };
   /// Checks the state (throws ApiError naming the bad field); implemented in src/pipeline.
-  static void validate(const PipelineState& state, int varyingFloats);
+  static void validate(const PipelineState& state);
   std::shared_ptr<const Data> data_;
 };
 
@@ -42,7 +42,7 @@ template <Shader S> class Pipeline : public PipelineBase {
     static_assert(sizeof(typename S::template Varyings<float>) % sizeof(float) == 0 ||
                       std::is_empty_v<typename S::template Varyings<float>>,
                   "Varyings<float> must hold only float members");
-    validate(state, kFloats);
+    validate(state);
     auto data = std::make_shared<Data>();
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;

@@ -23,7 +23,7 @@ std::uint32_t vertexFormatSize(VertexFormat f) {
   throw ApiError("vertexFormatSize: unknown vertex format");
 }
 
-void PipelineBase::validate(const PipelineState& s, int /*varyingFloats*/) {
+void PipelineBase::validate(const PipelineState& s) {
   const auto fail = [](const std::string& what) { throw ApiError("createPipeline: " + what); };
   for (const VertexBinding& b : s.vertexLayout.bindings)
     if (b.binding >= kMaxVertexBindings) fail("vertex binding " + std::to_string(b.binding) + " is out of range");

@@ -7,9 +7,7 @@
 namespace softgpu::detail {
 
 void TileBins::configure(int width, int height, int tileSize) {
-  for (int c = 0; c < chunksUsed_; ++c)
-    for (auto& bin : chunks_[c]) bin.clear();
-  chunksUsed_ = 0;
+  chunksUsed_ = 0;  // addChunks empties each chunk's bins and arena before it is used again
   width_ = width;
   height_ = height;
   tileSize_ = tileSize;

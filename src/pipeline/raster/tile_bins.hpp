@@ -17,7 +17,7 @@ namespace softgpu::detail {
 
 class TileBins {
  public:
-  /// Sets the grid for a target size and empties every bin; keeps their memory for reuse.
+  /// Sets the grid for a target size and forgets the chunks (their memory is kept for reuse).
   void configure(int width, int height, int tileSize);
   /// Reserves `count` new chunks after those already used in this pass; returns the first.
   int addChunks(int count);
