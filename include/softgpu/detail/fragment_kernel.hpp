@@ -8,132 +8,15 @@
 #include <bit>
 #include <cstring>
 
-#include "softgpu/detail/depth_compare.hpp"
+#include "softgpu/detail/color_output.hpp"
+#include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/quad_access.hpp"
 
 namespace softgpu::detail {
 
 inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& dy) {
   return p.a * dx + p.b * dy + p.c;
-}
-
-/// Pixel coordinates of the lanes of a batch; lanes past batch.count repeat quad 0 so that
-/// every lane computes finite values.
-struct LaneLayout {
-  alignas(64) std::array<std::int32_t, kLaneCount> x{}, y{};
-  alignas(64) std::array<bool, kLaneCount> covered{};
-
-  explicit LaneLayout(const QuadBatch& batch) {
-    for (int lane = 0; lane < kLaneCount; ++lane) {
-      const int quad = lane / 4 < batch.count ? lane / 4 : 0;
-      const int corner = lane % 4;
-      x[lane] = batch.x[quad] + (corner & 1);
-      y[lane] = batch.y[quad] + (corner >> 1);
-      covered[lane] = lane / 4 < batch.count && ((batch.coverage[quad] >> corner) & 1);
-    }
-  }
-};
-
-/// Reads the 2x2 texels of every quad of the batch, 32 bits each, into lane order; lanes
-/// past the batch read 0. Images keep a spare row, so a quad's far texels may lie past an edge.
-inline void loadQuads(const Image& image, const QuadBatch& batch, std::uint32_t* out) {
-  const std::size_t pitch = image.rowPitch();
-  // Bounded explicitly: g++ 12 cannot see that count <= kQuadsPerBatch and warns of overflow.
-  const int count = std::clamp(batch.count, 0, kQuadsPerBatch);
-  for (int q = 0; q < count; ++q) {
-    const std::byte* row = image.texel(batch.x[q], batch.y[q]);
-    std::memcpy(out + 4 * q, row, 8);
-    std::memcpy(out + 4 * q + 2, row + pitch, 8);
-  }
-  for (int lane = 4 * count; lane < kLaneCount; ++lane) out[lane] = 0;
-}
-
-/// Writes the live lanes' 32-bit texels back to their quads.
-inline void storeQuads(Image& image, const QuadBatch& batch, const std::uint32_t* values, const LaneMask& live) {
-  const std::size_t pitch = image.rowPitch();
-  const std::uint64_t bits = laneBits(live);
-  for (int q = 0; q < batch.count; ++q) {
-    const unsigned quad = (bits >> (4 * q)) & 15u;
-    if (quad == 0) continue;
-    std::byte* row = image.texel(batch.x[q], batch.y[q]);
-    if (quad == 15u) {
-      std::memcpy(row, values + 4 * q, 8);
-      std::memcpy(row + pitch, values + 4 * q + 2, 8);
-      continue;
-    }
-    for (int corner = 0; corner < 4; ++corner)
-      if (quad & (1u << corner))
-        std::memcpy(row + (corner >> 1) * pitch + (corner & 1) * 4, values + 4 * q + corner, 4);
-  }
-}
-
-/// Depth test (and write, when it passes and writing is on) of the live lanes against the
-/// depth attachment; returns the lanes that passed. D32F runs lane-parallel; D16 compares
-/// at its own precision (Vulkan: depth is converted to the attachment format first).
-inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const QuadBatch& batch,
-                               const LaneLayout& layout, const Lanes& depth, LaneMask live) {
-  if (!state.testEnable || depthImage == nullptr) return live;
-  if (depthImage->format() == Format::D32_FLOAT) {
-    alignas(64) std::uint32_t stored[kLaneCount];
-    loadQuads(*depthImage, batch, stored);
-    live = live && compareDepth(state.compareOp, depth, std::bit_cast<Lanes>(stored));
-    if (state.writeEnable) {
-      const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
-      storeQuads(*depthImage, batch, values.data(), live);
-    }
-    return live;
-  }
-  const Format format = depthImage->format();
-  for (int lane = 0; lane < kLaneCount; ++lane) {
-    if (!live[lane]) continue;
-    std::byte* texel = depthImage->texel(layout.x[lane], layout.y[lane]);
-    std::byte quantized[4];
-    encodeDepth(format, depth[lane], quantized);
-    const float fragment = decodeDepth(format, quantized);
-    if (compareDepth(state.compareOp, fragment, decodeDepth(format, texel))) {
-      if (state.writeEnable) encodeDepth(format, fragment, texel);
-    } else {
-      live[lane] = false;
-    }
-  }
-  return live;
-}
-
-/// UNORM conversion of lanes as encodeColor does it: NaN and negatives to 0, round to
-/// nearest even.
-inline LaneInts unorm8Lanes(const Lanes& v) {
-  const Lanes clamped = min(select(v > 0.0f, v, Lanes(0.0f)), Lanes(1.0f));
-  return stdx::static_simd_cast<LaneInts>(stdx::nearbyint(clamped * 255.0f));
-}
-
-template <std::size_t Colors>
-void writeColorLanes(const AttachmentSet& attachments, const PipelineState& state,
-                     const std::array<vec4T<Lanes>, Colors>& colors, const QuadBatch& batch, const LaneLayout& layout,
-                     const LaneMask& live) {
-  const int count = std::min(attachments.colorCount, static_cast<int>(Colors));
-  for (int a = 0; a < count; ++a) {
-    Image* image = attachments.color[a];
-    const std::uint8_t mask = state.colorWriteMask[a];
-    if (image == nullptr || mask == 0) continue;
-    const vec4T<Lanes>& c = colors[a];
-    if (image->format() == Format::RGBA8_UNORM && mask == RGBA) {
-      const LaneInts packed = unorm8Lanes(c.x) | (unorm8Lanes(c.y) << 8) | (unorm8Lanes(c.z) << 16) | (unorm8Lanes(c.w) << 24);
-      const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(packed);
-      storeQuads(*image, batch, texels.data(), live);
-      continue;
-    }
-    for (int lane = 0; lane < kLaneCount; ++lane) {
-      if (!live[lane]) continue;
-      std::byte* texel = image->texel(layout.x[lane], layout.y[lane]);
-      vec4 value{c.x[lane], c.y[lane], c.z[lane], c.w[lane]};
-      if (mask != RGBA) {
-        const vec4 old = decodeColor(image->format(), texel);
-        for (int ch = 0; ch < 4; ++ch)
-          if (!(mask & (1 << ch))) value[ch] = old[ch];
-      }
-      encodeColor(image->format(), value, texel);
-    }
-  }
 }
 
 // flatten: the shader and the lane math (std::experimental::simd's helpers, normalize, ...)
