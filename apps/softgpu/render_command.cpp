@@ -45,6 +45,9 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
 
+constexpr std::array<Choice<PolygonMode>, 3> kPolygonModeChoices{
+    {{"fill", PolygonMode::Fill}, {"line", PolygonMode::Line}, {"point", PolygonMode::Point}}};
+
 template <class Names> std::string joined(const Names& names, std::string_view separator) {
   std::string list;
   for (std::string_view name : names) {
@@ -201,6 +204,19 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       cmd, "--cull", o.settings.cull,
       [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
       "faces to discard (default none)");
+  addParsedOption(
+      cmd, "--polygon-mode", o.settings.polygonMode,
+      [](std::string_view value) { return parseChoice<PolygonMode>(value, kPolygonModeChoices); },
+      joined(choiceNames<PolygonMode>(kPolygonModeChoices), "|"),
+      "draw triangles filled, as wireframe (line) or as their vertices (point) (default fill)");
+  addParsedOption(
+      cmd, "--line-width", o.settings.lineWidth,
+      [](std::string_view value) { return parseFloatAboveUpTo(value, 0.0f, kMaxLineWidth); }, "W",
+      "line width in pixels for --polygon-mode line, 0 < W <= " + text(kMaxLineWidth) + " (default 1)");
+  addParsedOption(
+      cmd, "--point-size", o.settings.pointSize,
+      [](std::string_view value) { return parseFloatAboveUpTo(value, 0.0f, kMaxPointSize); }, "S",
+      "point size in pixels for --polygon-mode point, 0 < S <= " + text(kMaxPointSize) + " (default 1)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",
                   "material color, 0..1 (default " + text(defaults.color) + ")");

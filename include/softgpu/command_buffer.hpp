@@ -68,11 +68,43 @@ struct Draw {
   std::int32_t vertexOffset;
   std::uint32_t firstInstance;
 };
+/// drawCount draws whose parameters are read from `buffer` when the command executes.
+struct DrawIndirect {
+  bool indexed;
+  const Buffer* buffer;
+  std::size_t offset;
+  std::uint32_t drawCount;
+  std::uint32_t stride;
+};
 }  // namespace command
+
+/// The parameters of one indirect draw, laid out as VkDrawIndirectCommand (16 bytes).
+struct DrawIndirectCommand {
+  std::uint32_t vertexCount = 0;
+  std::uint32_t instanceCount = 0;
+  std::uint32_t firstVertex = 0;
+  std::uint32_t firstInstance = 0;
+};
+/// The parameters of one indexed indirect draw, laid out as VkDrawIndexedIndirectCommand
+/// (20 bytes).
+struct DrawIndexedIndirectCommand {
+  std::uint32_t indexCount = 0;
+  std::uint32_t instanceCount = 0;
+  std::uint32_t firstIndex = 0;
+  std::int32_t vertexOffset = 0;
+  std::uint32_t firstInstance = 0;
+};
+static_assert(sizeof(DrawIndirectCommand) == 16 && sizeof(DrawIndexedIndirectCommand) == 20);
+
+namespace detail {
+/// Throws ApiError when the records of an indirect draw do not lie inside a buffer of
+/// bufferSize bytes, or offset or stride break Vulkan's alignment rules.
+void validateIndirectRange(const command::DrawIndirect& draw, std::size_t bufferSize);
+}  // namespace detail
 
 using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
                              command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
-                             command::Draw>;
+                             command::Draw, command::DrawIndirect>;
 
 class CommandBuffer {
  public:
@@ -92,6 +124,17 @@ class CommandBuffer {
                      std::uint32_t firstInstance = 0);
   std::uint32_t drawIndexed(std::uint32_t indexCount, std::uint32_t instanceCount = 1, std::uint32_t firstIndex = 0,
                             std::int32_t vertexOffset = 0, std::uint32_t firstInstance = 0);
+  /// Indirect draws (Vulkan "Indirect drawing", vkCmdDrawIndirect):
+  /// drawCount DrawIndirectCommand records read from `buffer` at offset, offset + stride, ...
+  /// when the command buffer executes, so the buffer may be written after recording. offset
+  /// and stride must be multiples of 4, stride at least the record size when drawCount > 1,
+  /// and every record must lie inside the buffer (checked here and again at submit). All the
+  /// draws of one call share one draw index (their statistics add up).
+  std::uint32_t drawIndirect(const Buffer& buffer, std::size_t offset, std::uint32_t drawCount = 1,
+                             std::uint32_t stride = sizeof(DrawIndirectCommand));
+  /// The same with DrawIndexedIndirectCommand records and the bound index buffer.
+  std::uint32_t drawIndexedIndirect(const Buffer& buffer, std::size_t offset, std::uint32_t drawCount = 1,
+                                    std::uint32_t stride = sizeof(DrawIndexedIndirectCommand));
   /// Forgets every command, keeping the memory for the next recording.
   void reset();
 

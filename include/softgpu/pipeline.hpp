@@ -48,6 +48,7 @@ template <Shader S> class Pipeline : public PipelineBase {
     data->kernels.vertex = &detail::shadeVertices<S>;
     data->kernels.fragment = &detail::shadeQuadBatch<S>;
     data->kernels.varyingFloats = kFloats;
+    data->kernels.writesViewportIndex = detail::shaderWritesBuiltins<S>();
     for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
     data->shader = std::make_shared<const S>(shader);
     data->shaderType = typeid(S);

@@ -17,6 +17,9 @@ enum class FrontFace : std::uint8_t { CounterClockwise, Clockwise };
 /// The eight comparison functions (Vulkan 26.8 "Depth Comparison Operation" order).
 enum class CompareOp : std::uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
 enum class IndexType : std::uint8_t { U16, U32 };
+/// How a triangle is rasterized after clipping and culling (Vulkan "Polygon Mode"):
+/// filled, as lines along its edges (wireframe) or as points at its vertices.
+enum class PolygonMode : std::uint8_t { Fill, Line, Point };
 
 enum class VertexFormat : std::uint8_t {
   Float1, Float2, Float3, Float4,
@@ -44,6 +47,12 @@ struct VertexAttribute {
 inline constexpr int kMaxVertexAttributes = 16;
 inline constexpr int kMaxVertexBindings = 16;
 inline constexpr int kMaxColorAttachments = 8;
+/// Viewports (and scissors) a pipeline may declare; a vertex shader selects one per primitive.
+inline constexpr int kMaxViewports = 16;
+/// Limits of PipelineState::lineWidth and pointSize, in pixels (Vulkan's lineWidthRange and
+/// pointSizeRange).
+inline constexpr float kMaxLineWidth = 64.0f;
+inline constexpr float kMaxPointSize = 256.0f;
 
 struct VertexLayout {
   std::vector<VertexBinding> bindings;
@@ -81,8 +90,21 @@ struct PipelineState {
   std::optional<Viewport> viewport;
   /// The scissor rectangle; when unset, the whole render area.
   std::optional<Rect> scissor;
-  /// Side of the square drawn for each point, in pixels.
+  /// Multiple viewports (Vulkan "Multiple viewports"): when non-empty (1 to
+  /// kMaxViewports), a primitive uses viewports[i] with i the ViewportIndex its provoking
+  /// vertex wrote (see VertexBuiltins; out of range selects 0), and `viewport` must be unset.
+  std::vector<Viewport> viewports;
+  /// Scissors paired with `viewports` (same count); when empty, `scissor` applies to all.
+  std::vector<Rect> scissors;
+  /// Side of the square drawn for each point, in pixels, in (0, kMaxPointSize].
   float pointSize = 1.0f;
+  /// Width of lines in pixels, in (0, kMaxLineWidth]. 1 uses the one-fragment-per-column
+  /// line rule; other widths draw Vulkan's non-strict wide lines (parallelograms).
+  float lineWidth = 1.0f;
+  PolygonMode polygonMode = PolygonMode::Fill;
+  /// Indexed strips and fans restart at the index 0xFFFF (U16) or 0xFFFFFFFF (U32)
+  /// (Vulkan 21.1 primitiveRestartEnable). List topologies must leave it false.
+  bool primitiveRestartEnable = false;
   DepthState depth;
   std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
 };

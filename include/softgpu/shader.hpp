@@ -10,6 +10,9 @@
 //                                      FragmentOutput<F>& out) const;
 //   };
 //
+// A vertex shader may take a third parameter, `VertexBuiltins& builtins`, to write built-in
+// outputs such as the viewport index (the two-parameter form writes none).
+//
 // Optional static members: `writesDepth` and `mayDiscard` (bool, default false: they decide
 // between early and late depth testing), `colorOutputs` (int, default 1) and `interpolation` (a std::array<Interpolation, K>
 // giving the qualifier of the first K floats of Varyings; the rest are perspective-correct).
@@ -71,13 +74,31 @@ template <class F, int Colors = 1> struct FragmentOutput {
   void discard(const Mask<F>& lanes) { discarded = discarded || lanes; }
 };
 
-template <class S> concept Shader =
-    std::is_copy_constructible_v<S> && requires(const S& s, const VertexInput& in, vec4& pos) {
-      typename S::template Varyings<float>;
-      { s.vertex(in, pos) } -> std::same_as<typename S::template Varyings<float>>;
-    };
+/// Built-in outputs of a vertex shader that declares them (the optional third parameter of
+/// vertex()), as GLSL's gl_ViewportIndex.
+struct VertexBuiltins {
+  /// Selects PipelineState::viewports[viewportIndex] (and its scissor) for the primitives
+  /// whose provoking vertex this is; an index past the declared viewports selects viewport 0.
+  std::uint32_t viewportIndex = 0;
+};
 
 namespace detail {
+template <class S> concept VertexWithBuiltins =
+    requires(const S& s, const VertexInput& in, vec4& pos, VertexBuiltins& builtins) {
+      { s.vertex(in, pos, builtins) } -> std::same_as<typename S::template Varyings<float>>;
+    };
+template <class S> concept VertexWithoutBuiltins = requires(const S& s, const VertexInput& in, vec4& pos) {
+  { s.vertex(in, pos) } -> std::same_as<typename S::template Varyings<float>>;
+};
+}  // namespace detail
+
+template <class S> concept Shader = std::is_copy_constructible_v<S> && requires {
+  typename S::template Varyings<float>;
+} && (detail::VertexWithBuiltins<S> || detail::VertexWithoutBuiltins<S>);
+
+namespace detail {
+/// Whether the shader's vertex() writes VertexBuiltins.
+template <class S> constexpr bool shaderWritesBuiltins() { return VertexWithBuiltins<S>; }
 template <class S> constexpr bool shaderWritesDepth() {
   if constexpr (requires { S::writesDepth; }) return S::writesDepth;
   return false;

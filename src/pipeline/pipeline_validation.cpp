@@ -36,16 +36,43 @@ void PipelineBase::validate(const PipelineState& s) {
       fail("vertex attribute " + std::to_string(a.location) + " uses binding " + std::to_string(a.binding) +
            ", which the layout does not declare");
   }
-  if (s.viewport) {
-    const Viewport& v = *s.viewport;
+  const auto checkViewport = [&](const Viewport& v, const std::string& name) {
     if (!(v.width > 0.0f) || !(v.height > 0.0f) || !std::isfinite(v.x) || !std::isfinite(v.y) ||
         !std::isfinite(v.width) || !std::isfinite(v.height))
-      fail("the viewport must have a finite position and a positive size");
+      fail(name + " must have a finite position and a positive size");
     if (!(v.minDepth >= 0.0f && v.minDepth <= 1.0f && v.maxDepth >= 0.0f && v.maxDepth <= 1.0f))
-      fail("viewport minDepth and maxDepth must lie in [0, 1]");
+      fail(name + " minDepth and maxDepth must lie in [0, 1]");
+  };
+  const auto checkScissor = [&](const Rect& r, const std::string& name) {
+    if (r.width < 0 || r.height < 0) fail(name + " has a negative size");
+  };
+  if (s.viewport) checkViewport(*s.viewport, "the viewport");
+  if (s.scissor) checkScissor(*s.scissor, "the scissor");
+  if (s.viewports.size() > static_cast<std::size_t>(kMaxViewports))
+    fail("viewports holds " + std::to_string(s.viewports.size()) + " viewports, at most " +
+         std::to_string(kMaxViewports) + " are allowed");
+  if (!s.viewports.empty() && s.viewport) fail("set either viewport or viewports, not both");
+  if (!s.scissors.empty()) {
+    if (s.scissors.size() != s.viewports.size())
+      fail("scissors holds " + std::to_string(s.scissors.size()) + " rectangles for " +
+           std::to_string(s.viewports.size()) + " viewports; the counts must match");
+    if (s.scissor) fail("set either scissor or scissors, not both");
   }
-  if (s.scissor && (s.scissor->width < 0 || s.scissor->height < 0)) fail("the scissor has a negative size");
-  if (!(s.pointSize > 0.0f) || !std::isfinite(s.pointSize)) fail("pointSize must be positive and finite");
+  for (std::size_t i = 0; i < s.viewports.size(); ++i) checkViewport(s.viewports[i], "viewports[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < s.scissors.size(); ++i) checkScissor(s.scissors[i], "scissors[" + std::to_string(i) + "]");
+  if (!(s.pointSize > 0.0f && s.pointSize <= kMaxPointSize))
+    fail("pointSize " + std::to_string(s.pointSize) + " must lie in (0, " + std::to_string(int(kMaxPointSize)) + "]");
+  if (!(s.lineWidth > 0.0f && s.lineWidth <= kMaxLineWidth))
+    fail("lineWidth " + std::to_string(s.lineWidth) + " must lie in (0, " + std::to_string(int(kMaxLineWidth)) + "]");
+  if (static_cast<unsigned>(s.polygonMode) > static_cast<unsigned>(PolygonMode::Point))
+    fail("polygonMode " + std::to_string(static_cast<unsigned>(s.polygonMode)) + " is not a PolygonMode");
+  if (static_cast<unsigned>(s.topology) > static_cast<unsigned>(Topology::TriangleFan))
+    fail("topology " + std::to_string(static_cast<unsigned>(s.topology)) + " is not a Topology");
+  const bool strip = s.topology == Topology::LineStrip || s.topology == Topology::TriangleStrip ||
+                     s.topology == Topology::TriangleFan;
+  // Vulkan 21.1: without primitiveTopologyListRestart, list topologies cannot restart.
+  if (s.primitiveRestartEnable && !strip)
+    fail("primitiveRestartEnable needs a strip or fan topology (LineStrip, TriangleStrip, TriangleFan)");
 }
 
 }  // namespace softgpu

@@ -172,6 +172,9 @@ struct MeshRenderer::Impl {
     state.topology = Topology::TriangleList;
     state.cullMode = s.cull;
     state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
+    state.polygonMode = s.polygonMode;
+    state.lineWidth = s.lineWidth;
+    state.pointSize = s.pointSize;
     draw = makeModeDraw(s.shading, device, state);
     uniforms = makeUniforms(s);
   }

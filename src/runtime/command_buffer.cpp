@@ -56,6 +56,41 @@ std::uint32_t CommandBuffer::drawIndexed(std::uint32_t indexCount, std::uint32_t
   return drawCount_++;
 }
 
+void detail::validateIndirectRange(const command::DrawIndirect& d, std::size_t bufferSize) {
+  const char* what = d.indexed ? "drawIndexedIndirect" : "drawIndirect";
+  const std::size_t record = d.indexed ? sizeof(DrawIndexedIndirectCommand) : sizeof(DrawIndirectCommand);
+  if (d.offset % 4 != 0) throw ApiError(std::string(what) + ": offset " + std::to_string(d.offset) + " is not a multiple of 4");
+  if (d.drawCount > 1 && (d.stride % 4 != 0 || d.stride < record))
+    throw ApiError(std::string(what) + ": stride " + std::to_string(d.stride) + " must be a multiple of 4 and at least " +
+                   std::to_string(record));
+  if (d.drawCount == 0) return;
+  // In 64 bits: drawCount and stride are 32-bit, so the end cannot overflow.
+  const std::uint64_t end = std::uint64_t(d.offset) + std::uint64_t(d.drawCount - 1) * d.stride + record;
+  if (end > bufferSize)
+    throw ApiError(std::string(what) + ": " + std::to_string(d.drawCount) + " records of " + std::to_string(record) +
+                   " bytes from offset " + std::to_string(d.offset) + " with stride " + std::to_string(d.stride) +
+                   " end at byte " + std::to_string(end) + ", past the buffer's " + std::to_string(bufferSize) + " bytes");
+}
+
+std::uint32_t CommandBuffer::drawIndirect(const Buffer& buffer, std::size_t offset, std::uint32_t drawCount,
+                                          std::uint32_t stride) {
+  requireDrawable("drawIndirect");
+  const command::DrawIndirect d{false, &buffer, offset, drawCount, stride};
+  detail::validateIndirectRange(d, buffer.size());
+  commands_.push_back(d);
+  return drawCount_++;
+}
+
+std::uint32_t CommandBuffer::drawIndexedIndirect(const Buffer& buffer, std::size_t offset, std::uint32_t drawCount,
+                                                 std::uint32_t stride) {
+  requireDrawable("drawIndexedIndirect");
+  if (!indexBound_) throw ApiError("drawIndexedIndirect: no index buffer is bound");
+  const command::DrawIndirect d{true, &buffer, offset, drawCount, stride};
+  detail::validateIndirectRange(d, buffer.size());
+  commands_.push_back(d);
+  return drawCount_++;
+}
+
 void CommandBuffer::reset() {
   commands_.clear();
   uniforms_.reset();

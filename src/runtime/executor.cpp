@@ -2,6 +2,7 @@
 #include "executor.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <string>
 
 #include "pipeline/frontend/draw_frontend.hpp"
@@ -59,9 +60,33 @@ double millisecondsSince(Clock::time_point start) {
 }
 }  // namespace
 
+namespace {
+/// Indirect records are read when the commands execute; a buffer replaced by a smaller one
+/// since recording is reported before any work starts.
+void validateIndirectDraws(const CommandBuffer& commands) {
+  for (const Command& c : commands.commands())
+    if (const auto* indirect = std::get_if<command::DrawIndirect>(&c))
+      validateIndirectRange(*indirect, indirect->buffer->size());
+}
+
+/// Record k of an indirect draw (its range was validated).
+command::Draw readIndirectDraw(const command::DrawIndirect& d, std::uint32_t k) {
+  const std::byte* record = d.buffer->data() + d.offset + std::size_t(k) * d.stride;
+  if (d.indexed) {
+    DrawIndexedIndirectCommand r;
+    std::memcpy(&r, record, sizeof r);
+    return {true, r.indexCount, r.instanceCount, r.firstIndex, r.vertexOffset, r.firstInstance};
+  }
+  DrawIndirectCommand r;
+  std::memcpy(&r, record, sizeof r);
+  return {false, r.vertexCount, r.instanceCount, r.firstVertex, 0, r.firstInstance};
+}
+}  // namespace
+
 void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics,
                        StageTimings& timings) {
   timings = {};
+  validateIndirectDraws(commands);
   drawStatistics.assign(commands.drawCount(), PipelineStatistics{});
   for (auto& counters : countersByWorker_) counters.assign(commands.drawCount(), FragmentCounters{});
 
@@ -93,24 +118,40 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
     } else if (const auto* ib = std::get_if<command::BindIndexBuffer>(&c)) {
       indices = {ib->buffer->data() + ib->offset, ib->buffer->size() - ib->offset, ib->type};
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
-      auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
-      context->state = &pipeline->state();
-      context->kernels = &pipeline->kernels();
-      context->shader = uniforms;
-      context->drawIndex = drawIndex;
-      DrawInput input;
-      input.draw = context;
-      input.fetch.layout = &pipeline->state().vertexLayout;
-      input.fetch.streams = streams;
+      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices);
       input.params = *draw;
-      input.indices = indices;
       FrontendTarget target{arena_, bins_, pool_, width, height};
       const Clock::time_point start = Clock::now();
       runDrawFrontend(input, target, drawStatistics[drawIndex]);
       timings.frontendMs += millisecondsSince(start);
       ++drawIndex;
+    } else if (const auto* indirect = std::get_if<command::DrawIndirect>(&c)) {
+      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices);
+      FrontendTarget target{arena_, bins_, pool_, width, height};
+      const Clock::time_point start = Clock::now();
+      for (std::uint32_t k = 0; k < indirect->drawCount; ++k) {
+        input.params = readIndirectDraw(*indirect, k);
+        runDrawFrontend(input, target, drawStatistics[drawIndex]);
+      }
+      timings.frontendMs += millisecondsSince(start);
+      ++drawIndex;
     }
   }
+}
+
+DrawInput Executor::drawInput(const PipelineBase& pipeline, const void* uniforms, std::uint32_t drawIndex,
+                              const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices) {
+  auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
+  context->state = &pipeline.state();
+  context->kernels = &pipeline.kernels();
+  context->shader = uniforms;
+  context->drawIndex = drawIndex;
+  DrawInput input;
+  input.draw = context;
+  input.fetch.layout = &pipeline.state().vertexLayout;
+  input.fetch.streams = streams;
+  input.indices = indices;
+  return input;
 }
 
 void Executor::runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frame_arena.hpp"
+#include "pipeline/frontend/draw_frontend.hpp"
 #include "pipeline/raster/tile_bins.hpp"
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
@@ -22,6 +23,9 @@ class Executor {
   int threadCount() const { return pool_.size(); }
 
  private:
+  /// The inputs of a draw with the current bindings (params left for the caller).
+  DrawInput drawInput(const PipelineBase& pipeline, const void* uniforms, std::uint32_t drawIndex,
+                      const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices);
   void runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics);
 
   ThreadPool pool_;

@@ -171,6 +171,33 @@ TEST(PipelineInstancing, VertexIndexCountsFromFirstVertexAndIncludesVertexOffset
   EXPECT_EQ(g.at(3, 3).x, 0.0f);
 }
 
+TEST(PipelineInstancing, FirstIndexAndANegativeVertexOffset) {
+  // Vertices 5, 6, 7 hold the triangle; the indices 9, 8, 7 | 7, 8, 9 start at firstIndex 3,
+  // and vertexOffset -2 maps 7, 8, 9 to 5, 6, 7 (Vulkan: vertexIndex = index + vertexOffset).
+  std::vector<vec4> verts(5, vec4{0, 0, 0, 1});
+  const auto tri = smallTriangle();
+  verts.insert(verts.end(), tri.begin(), tri.end());
+  const Pipeline<InstanceShader> p =
+      sharedDevice().createPipeline<InstanceShader>(instancedState(true), InstanceShader{});
+  const Buffer vb = Buffer::fromVector(verts);
+  const Buffer inst = Buffer::fromVector(instanceRecords(8));
+  const Buffer indices = Buffer::fromVector(std::vector<std::uint32_t>{9, 8, 7, 7, 8, 9});
+  const Frame f = runPass(sharedDevice(), TargetSpec::sized(kW, kH), [&](CommandBuffer& cb) {
+    cb.bindPipeline(p);
+    cb.bindVertexBuffer(0, vb);
+    cb.bindVertexBuffer(1, inst);
+    cb.bindIndexBuffer(indices, IndexType::U32);
+    cb.drawIndexed(3, 2, 3, -2, 4);  // instances 4 and 5
+  });
+  for (int k = 4; k < 6; ++k) {
+    EXPECT_EQ(insideInstance(f, k).x, float(k + 1)) << "instance " << k;
+    EXPECT_EQ(insideInstance(f, k).z, 5.0f) << "the provoking vertex is index 7 - 2";
+  }
+  EXPECT_EQ(insideInstance(f, 3).x, 0.0f);
+  EXPECT_EQ(insideInstance(f, 6).x, 0.0f);
+  EXPECT_EQ(f.total().vertexShaderInvocations, 6u);
+}
+
 TEST(PipelineInstancing, InstanceAttributesPastTheBufferReadZero) {
   // 8 instance records; instances 6..9: the last two read past the end, so their offset is
   // 0 and they land on top of instance 0's place.

@@ -33,8 +33,8 @@ struct VertexFetch {
 /// bound buffer read as zero). Implemented in src/pipeline/frontend/vertex_fetch.cpp.
 void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint32_t instanceIndex, vec4* out);
 
-/// Shades `count` vertices: for each, writes the clip position (4 floats) and then the
-/// varyings to out + i * stride.
+/// Shades `count` vertices: for each, writes the clip position (4 floats), the varyings and,
+/// when the shader writes built-ins, the viewport index (one uint32) to out + i * stride.
 using VertexKernel = void (*)(const void* shader, const VertexFetch& fetch, const std::uint32_t* vertexIndices,
                               std::size_t count, std::uint32_t instanceIndex, float* out, std::size_t stride);
 /// Interpolates, shades, depth-tests and writes one batch of quads.
@@ -45,6 +45,7 @@ struct PipelineKernels {
   VertexKernel vertex = nullptr;
   FragmentKernel fragment = nullptr;
   int varyingFloats = 0;
+  bool writesViewportIndex = false;  ///< the shaded records hold a viewport index
   std::array<Interpolation, kMaxVaryingFloats> interpolation{};
 };
 

@@ -18,10 +18,18 @@ void shadeVertices(const void* shaderObject, const VertexFetch& fetch, const std
     fetchVertex(fetch, vertexIndex, instanceIndex, attributes);
     VertexInput in{attributes, vertexIndex, instanceIndex};
     vec4 clipPosition{0.0f, 0.0f, 0.0f, 1.0f};
-    const auto varyings = shader.vertex(in, clipPosition);
     float* dst = out + i * stride;
+    if constexpr (shaderWritesBuiltins<S>()) {
+      VertexBuiltins builtins;
+      const auto varyings = shader.vertex(in, clipPosition, builtins);
+      if constexpr (kFloats > 0) std::memcpy(dst + 4, &varyings, kFloats * sizeof(float));
+      // The viewport index follows the varyings, as raw bits (clipping never interpolates it).
+      std::memcpy(dst + 4 + kFloats, &builtins.viewportIndex, sizeof(std::uint32_t));
+    } else {
+      const auto varyings = shader.vertex(in, clipPosition);
+      if constexpr (kFloats > 0) std::memcpy(dst + 4, &varyings, kFloats * sizeof(float));
+    }
     std::memcpy(dst, &clipPosition, sizeof clipPosition);
-    if constexpr (kFloats > 0) std::memcpy(dst + 4, &varyings, kFloats * sizeof(float));
   }
 }
 

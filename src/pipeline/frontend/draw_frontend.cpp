@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <vector>
 
 #include "clipping.hpp"
@@ -45,7 +46,14 @@ struct VertexSlots {
   std::uint32_t* slotOf = nullptr;  ///< per sequence position
 };
 
-VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
+/// The restart index of a draw (Vulkan 21.1: all ones for the index type), when primitive
+/// restart applies to it: an indexed draw of a strip or fan with primitiveRestartEnable.
+std::optional<std::uint32_t> restartIndexOf(const DrawInput& in) {
+  if (!in.params.indexed || !in.draw->state->primitiveRestartEnable) return std::nullopt;
+  return in.indices.type == IndexType::U16 ? 0xFFFFu : 0xFFFFFFFFu;
+}
+
+VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> restartIndex, FrameArena& arena) {
   const command::Draw& d = in.params;
   VertexSlots s;
   s.slotOf = arena.allocate<std::uint32_t>(d.count);
@@ -59,18 +67,34 @@ VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
     return s;
   }
   std::uint32_t* vertexOf = arena.allocate<std::uint32_t>(d.count);
+  // Restart positions assemble nothing: they are neither shaded nor given a slot, and the
+  // distinct vertices are gathered from the others (`used` of them, in order).
+  std::uint32_t* usedPositions = nullptr;
+  std::uint32_t used = d.count;
+  if (restartIndex) {
+    usedPositions = arena.allocate<std::uint32_t>(d.count);
+    used = 0;
+  }
   std::uint32_t lo = UINT32_MAX, hi = 0;
   for (std::uint32_t i = 0; i < d.count; ++i) {
-    vertexOf[i] = static_cast<std::uint32_t>(readIndex(in.indices, std::uint64_t(d.first) + i) + d.vertexOffset);
+    const std::uint32_t index = readIndex(in.indices, std::uint64_t(d.first) + i);
+    vertexOf[i] = static_cast<std::uint32_t>(index + d.vertexOffset);
+    if (restartIndex) {
+      s.slotOf[i] = UINT32_MAX;
+      if (index == *restartIndex) continue;
+      usedPositions[used++] = i;
+    }
     lo = std::min(lo, vertexOf[i]);
     hi = std::max(hi, vertexOf[i]);
   }
-  const std::uint64_t range = d.count ? std::uint64_t(hi) - lo + 1 : 0;
+  const auto position = [&](std::uint32_t k) { return usedPositions ? usedPositions[k] : k; };
+  const std::uint64_t range = used ? std::uint64_t(hi) - lo + 1 : 0;
   if (range <= std::max<std::uint64_t>(4ull * d.count, 1u << 16)) {
     // Dense table over the index range: the post-transform cache of a typical mesh draw.
     std::uint32_t* slotOfVertex = arena.allocate<std::uint32_t>(range);
     std::fill(slotOfVertex, slotOfVertex + range, UINT32_MAX);
-    for (std::uint32_t i = 0; i < d.count; ++i) {
+    for (std::uint32_t k = 0; k < used; ++k) {
+      const std::uint32_t i = position(k);
       std::uint32_t& slot = slotOfVertex[vertexOf[i] - lo];
       if (slot == UINT32_MAX) {
         slot = s.uniqueCount;
@@ -81,11 +105,13 @@ VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
     return s;
   }
   // Sparse indices: sort the distinct ones and find each by binary search.
-  std::copy(vertexOf, vertexOf + d.count, s.unique);
-  std::sort(s.unique, s.unique + d.count);
-  s.uniqueCount = static_cast<std::uint32_t>(std::unique(s.unique, s.unique + d.count) - s.unique);
-  for (std::uint32_t i = 0; i < d.count; ++i)
+  for (std::uint32_t k = 0; k < used; ++k) s.unique[k] = vertexOf[position(k)];
+  std::sort(s.unique, s.unique + used);
+  s.uniqueCount = static_cast<std::uint32_t>(std::unique(s.unique, s.unique + used) - s.unique);
+  for (std::uint32_t k = 0; k < used; ++k) {
+    const std::uint32_t i = position(k);
     s.slotOf[i] = static_cast<std::uint32_t>(std::lower_bound(s.unique, s.unique + s.uniqueCount, vertexOf[i]) - s.unique);
+  }
   return s;
 }
 
@@ -94,17 +120,33 @@ VertexSlots collectVertices(const DrawInput& in, FrameArena& arena) {
 constexpr std::uint32_t kVerticesPerTask = 2048;
 constexpr std::uint32_t kPrimitivesPerChunk = 2048;
 
+/// The viewports a draw's primitives select from, each with its scissor and clip planes.
+struct ViewportSet {
+  int count = 1;
+  ViewportTransform transform[kMaxViewports];
+  ClipPlanes planes[kMaxViewports];
+};
+
+ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, FrameArena& arena) {
+  auto* set = new (arena.allocate<ViewportSet>()) ViewportSet;
+  set->count = viewportCount(state);
+  for (int i = 0; i < set->count; ++i) {
+    set->transform[i] = makeViewportTransform(state, width, height, i);
+    const Viewport vp = !state.viewports.empty() ? state.viewports[i]
+                                                 : state.viewport.value_or(Viewport{0, 0, float(width), float(height), 0, 1});
+    set->planes[i] = makeTriangleClipPlanes(state.clipDepthRange, vp.width, vp.height, kGuardBandPixels);
+  }
+  return set;
+}
+
 /// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
-  PrimitiveProcessor(const DrawInput& in, const FrontendTarget& target, int chunk, PipelineStatistics& stats)
+  PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk,
+                     PipelineStatistics& stats)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
-        chunk_(chunk), stats_(stats),
-        floats_(in.draw->kernels->varyingFloats),
-        viewport_(makeViewportTransform(state_, target.width, target.height)) {
-    const Viewport vp = state_.viewport.value_or(Viewport{0, 0, float(target.width), float(target.height), 0, 1});
-    planes_ = makeTriangleClipPlanes(state_.clipDepthRange, vp.width, vp.height, kGuardBandPixels);
-  }
+        chunk_(chunk), stats_(stats), floats_(in.draw->kernels->varyingFloats),
+        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {}
 
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c) {
     const vec4 p[3] = {position(a), position(b), position(c)};
@@ -112,25 +154,38 @@ class PrimitiveProcessor {
       ++stats_.primitivesInvalid;
       return;
     }
-    const std::uint32_t codes[3] = {outcode(planes_, p[0]), outcode(planes_, p[1]), outcode(planes_, p[2])};
+    const int view = viewportOf(a);
+    const ViewportTransform& vp = viewports_.transform[view];
+    const ClipPlanes& planes = viewports_.planes[view];
+    const std::uint32_t codes[3] = {outcode(planes, p[0]), outcode(planes, p[1]), outcode(planes, p[2])};
     if (codes[0] & codes[1] & codes[2]) {
       ++stats_.primitivesCulled;  // wholly outside one plane of the view volume
       return;
     }
     const std::uint32_t straddled = codes[0] | codes[1] | codes[2];
+    const bool fill = state_.polygonMode == PolygonMode::Fill;
     if (!straddled) {
-      if (!setupAndBinTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, a + 4, id)) ++stats_.primitivesCulled;
+      if (!fill) {
+        const float* const varyings[3] = {a + 4, b + 4, c + 4};
+        outlinePolygon(id, p, varyings, 3, a + 4, vp);
+      } else if (!setupAndBinTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, a + 4, id, vp)) {
+        ++stats_.primitivesCulled;
+      }
       return;
     }
     ++stats_.primitivesClipped;
     const ClipVertex tri[3] = {{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}};
     float storage[kMaxNewClipVertices * kMaxVaryingFloats];
     ClippedPolygon poly;
-    clipTriangle(tri, floats_, planes_, straddled, storage, poly);
+    clipTriangle(tri, floats_, planes, straddled, storage, poly);
     for (int i = 0; i < poly.count; ++i)
       if (!(poly.position[i].w > 0.0f)) poly.count = 0;  // degenerate: a vertex at w <= 0
     if (poly.count < 3) {
       ++stats_.primitivesCulled;
+      return;
+    }
+    if (!fill) {
+      outlinePolygon(id, poly.position, poly.varyings, poly.count, a + 4, vp);
       return;
     }
     bool anyRasterized = false;
@@ -138,7 +193,7 @@ class PrimitiveProcessor {
       anyRasterized |= setupAndBinTriangle({{poly.position[0], poly.varyings[0]},
                                             {poly.position[i], poly.varyings[i]},
                                             {poly.position[i + 1], poly.varyings[i + 1]}},
-                                           a + 4, id);
+                                           a + 4, id, vp);
     if (!anyRasterized) ++stats_.primitivesCulled;
   }
 
@@ -148,24 +203,8 @@ class PrimitiveProcessor {
       ++stats_.primitivesInvalid;
       return;
     }
-    float t0, t1;
-    if (!clipLine(pa, pb, state_.clipDepthRange, t0, t1)) {
+    if (!segment(id, {pa, a + 4}, {pb, b + 4}, a + 4, viewports_.transform[viewportOf(a)], true))
       ++stats_.primitivesCulled;
-      return;
-    }
-    float storage[2 * kMaxVaryingFloats];
-    SetupVertex v[2] = {{pa, a + 4}, {pb, b + 4}};
-    if (t0 > 0.0f || t1 < 1.0f) {
-      ++stats_.primitivesClipped;
-      for (int k = 0; k < floats_; ++k) {
-        storage[k] = a[4 + k] + t0 * (b[4 + k] - a[4 + k]);
-        storage[kMaxVaryingFloats + k] = a[4 + k] + t1 * (b[4 + k] - a[4 + k]);
-      }
-      v[0] = {pa + (pb - pa) * t0, storage};
-      v[1] = {pa + (pb - pa) * t1, storage + kMaxVaryingFloats};
-    }
-    RasterPrimitive* prim = beginPrimitive();
-    if (!finishPrimitive(setupLine(v, a + 4, draw_, viewport_, id, attributes_, *prim), prim)) ++stats_.primitivesCulled;
   }
 
   void point(std::uint32_t id, const float* a) {
@@ -174,17 +213,98 @@ class PrimitiveProcessor {
       ++stats_.primitivesInvalid;
       return;
     }
-    if (!pointInsideViewVolume(p, state_.clipDepthRange)) {
-      ++stats_.primitivesCulled;
-      return;
-    }
-    RasterPrimitive* prim = beginPrimitive();
-    if (!finishPrimitive(setupPoint({p, a + 4}, draw_, viewport_, state_.pointSize, id, attributes_, *prim), prim))
-      ++stats_.primitivesCulled;
+    if (!pointAt(id, {p, a + 4}, a + 4, viewports_.transform[viewportOf(a)], true)) ++stats_.primitivesCulled;
   }
 
  private:
   static vec4 position(const float* v) { return {v[0], v[1], v[2], v[3]}; }
+
+  /// The viewport the provoking vertex selects (Vulkan leaves an index past the viewports
+  /// undefined; we use viewport 0).
+  int viewportOf(const float* provoking) const {
+    if (!writesViewportIndex_) return 0;
+    std::uint32_t index;
+    std::memcpy(&index, provoking + 4 + floats_, sizeof index);
+    return index < static_cast<std::uint32_t>(viewports_.count) ? static_cast<int>(index) : 0;
+  }
+
+  /// Polygon modes Line and Point (Vulkan "Polygon Mode"): after clipping, the polygon's culling and
+  /// facing decide as in fill mode; then its edges are drawn as lines (each edge of every
+  /// polygon, so edges two triangles share are drawn twice, as GPUs do) or its vertices as
+  /// points, with the polygon's facing and its provoking vertex's flat varyings.
+  void outlinePolygon(std::uint32_t id, const vec4* positions, const float* const* varyings, int count,
+                      const float* flatSource, const ViewportTransform& vp) {
+    const PolygonFacing facing = polygonFacing(positions, count, vp, state_.cullMode, state_.frontFace);
+    if (facing == PolygonFacing::Culled) {
+      ++stats_.primitivesCulled;
+      return;
+    }
+    const bool front = facing == PolygonFacing::Front;
+    bool any = false;
+    for (int i = 0; i < count; ++i) {
+      const SetupVertex v{positions[i], varyings[i]};
+      if (state_.polygonMode == PolygonMode::Line) {
+        const int j = i + 1 < count ? i + 1 : 0;
+        any |= segment(id, v, {positions[j], varyings[j]}, flatSource, vp, front);
+      } else {
+        any |= pointAt(id, v, flatSource, vp, front);
+      }
+    }
+    if (!any) ++stats_.primitivesCulled;
+  }
+
+  /// Clips, sets up and bins one line segment; returns whether it was kept.
+  bool segment(std::uint32_t id, SetupVertex a, SetupVertex b, const float* flatSource, const ViewportTransform& vp,
+               bool frontFacing) {
+    float t0, t1;
+    if (!clipLine(a.position, b.position, state_.clipDepthRange, t0, t1)) return false;
+    float storage[2 * kMaxVaryingFloats];
+    SetupVertex v[2] = {a, b};
+    if (t0 > 0.0f || t1 < 1.0f) {
+      ++stats_.primitivesClipped;
+      for (int k = 0; k < floats_; ++k) {
+        storage[k] = a.varyings[k] + t0 * (b.varyings[k] - a.varyings[k]);
+        storage[kMaxVaryingFloats + k] = a.varyings[k] + t1 * (b.varyings[k] - a.varyings[k]);
+      }
+      v[0] = {a.position + (b.position - a.position) * t0, storage};
+      v[1] = {a.position + (b.position - a.position) * t1, storage + kMaxVaryingFloats};
+    }
+    if (state_.lineWidth != 1.0f) return wideSegment(id, v, flatSource, vp, frontFacing);
+    RasterPrimitive* prim = beginPrimitive();
+    const SetupResult result = setupLine(v, flatSource, draw_, vp, id, attributes_, *prim);
+    prim->frontFacing = frontFacing;
+    return finishPrimitive(result, prim);
+  }
+
+  /// A wide line: up to two triangles sharing one attribute record.
+  bool wideSegment(std::uint32_t id, const SetupVertex (&v)[2], const float* flatSource, const ViewportTransform& vp,
+                   bool frontFacing) {
+    const FrameArena::Mark mark = arena_.mark();
+    RasterPrimitive* prims = arena_.allocate<RasterPrimitive>(2);
+    for (int k = 0; k < 2; ++k) new (prims + k) RasterPrimitive;
+    float* attributes = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
+    const int kept = setupWideLine(v, flatSource, draw_, vp, state_.lineWidth, id, attributes, prims);
+    if (kept == 0) {
+      arena_.rollback(mark);
+      return false;
+    }
+    ++stats_.primitivesRasterized;
+    for (int k = 0; k < kept; ++k) {
+      prims[k].frontFacing = frontFacing;
+      bins_.insert(chunk_, &prims[k]);
+    }
+    return true;
+  }
+
+  /// Culls (whole, outside the view volume), sets up and bins one point.
+  bool pointAt(std::uint32_t id, const SetupVertex& v, const float* flatSource, const ViewportTransform& vp,
+               bool frontFacing) {
+    if (!pointInsideViewVolume(v.position, state_.clipDepthRange)) return false;
+    RasterPrimitive* prim = beginPrimitive();
+    const SetupResult result = setupPoint(v, flatSource, draw_, vp, state_.pointSize, id, attributes_, *prim);
+    prim->frontFacing = frontFacing;
+    return finishPrimitive(result, prim);
+  }
 
   RasterPrimitive* beginPrimitive() {
     mark_ = arena_.mark();
@@ -204,10 +324,11 @@ class PrimitiveProcessor {
     return true;
   }
 
-  bool setupAndBinTriangle(const SetupVertex (&v)[3], const float* flatSource, std::uint32_t id) {
+  bool setupAndBinTriangle(const SetupVertex (&v)[3], const float* flatSource, std::uint32_t id,
+                           const ViewportTransform& vp) {
     RasterPrimitive* prim = beginPrimitive();
     return finishPrimitive(
-        setupTriangle(v, flatSource, draw_, viewport_, state_.cullMode, state_.frontFace, id, attributes_, *prim), prim);
+        setupTriangle(v, flatSource, draw_, vp, state_.cullMode, state_.frontFace, id, attributes_, *prim), prim);
   }
 
   const DrawContext& draw_;
@@ -217,11 +338,28 @@ class PrimitiveProcessor {
   int chunk_;
   PipelineStatistics& stats_;
   int floats_;
-  ViewportTransform viewport_;
-  ClipPlanes planes_;
+  bool writesViewportIndex_;
+  const ViewportSet& viewports_;
   FrameArena::Mark mark_{};
   float* attributes_ = nullptr;
 };
+
+/// The runs the draw assembles: one, or those between restart indices.
+std::uint32_t findRuns(const DrawInput& in, std::optional<std::uint32_t> restartIndex, FrameArena& arena,
+                       PrimitiveRun*& runs) {
+  const command::Draw& d = in.params;
+  const Topology topology = in.draw->state->topology;
+  if (!restartIndex) {
+    runs = arena.allocate<PrimitiveRun>(2);
+    runs[0] = {0, 0};
+    runs[1] = {d.count, primitiveCount(topology, d.count)};
+    return 1;
+  }
+  runs = arena.allocate<PrimitiveRun>(d.count / 2 + 2);
+  return findRestartRuns(
+      topology, d.count,
+      [&](std::uint32_t i) { return readIndex(in.indices, std::uint64_t(d.first) + i) == *restartIndex; }, runs);
+}
 
 }  // namespace
 
@@ -230,9 +368,14 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   if (d.count == 0 || d.instanceCount == 0) return;
   const PipelineState& state = *in.draw->state;
   FrameArena& mainArena = target.arena;
-  const VertexSlots slots = collectVertices(in, mainArena);
-  const std::size_t stride = 4 + static_cast<std::size_t>(in.draw->kernels->varyingFloats);
-  const std::uint32_t primitives = primitiveCount(state.topology, d.count);
+  const std::optional<std::uint32_t> restartIndex = restartIndexOf(in);
+  const VertexSlots slots = collectVertices(in, restartIndex, mainArena);
+  PrimitiveRun* runs = nullptr;
+  const std::uint32_t runCount = findRuns(in, restartIndex, mainArena, runs);
+  const ViewportSet* viewports = makeViewportSet(state, target.width, target.height, mainArena);
+  const std::size_t stride = 4 + static_cast<std::size_t>(in.draw->kernels->varyingFloats) +
+                             (in.draw->kernels->writesViewportIndex ? 1 : 0);
+  const std::uint32_t primitives = runs[runCount].firstPrimitive;
   stats.verticesIn += std::uint64_t(d.count) * d.instanceCount;
   stats.primitivesIn += std::uint64_t(primitives) * d.instanceCount;
   const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
@@ -252,18 +395,18 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
     const int firstChunk = target.bins.addChunks(chunks);
     std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
     target.pool.parallelFor(chunks, [&](int chunk, int) {
-      PrimitiveProcessor processor(in, target, firstChunk + chunk, chunkStats[chunk]);
+      PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
       const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
-      const std::uint32_t end = std::min(primitives, (chunk + 1) * kPrimitivesPerChunk);
-      for (std::uint32_t i = chunk * kPrimitivesPerChunk; i < end; ++i) {
-        visitPrimitive(state.topology, i, [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-          switch (verticesPerPrimitive(state.topology)) {
-            case 1: processor.point(id, vertex(i0)); break;
-            case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-            default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
-          }
-        });
-      }
+      const std::uint32_t begin = chunk * kPrimitivesPerChunk;
+      const std::uint32_t end = std::min(primitives, begin + kPrimitivesPerChunk);
+      visitRuns(state.topology, runs, runCount, begin, end,
+                [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+                  switch (verticesPerPrimitive(state.topology)) {
+                    case 1: processor.point(id, vertex(i0)); break;
+                    case 2: processor.line(id, vertex(i0), vertex(i1)); break;
+                    default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
+                  }
+                });
     });
     for (int c = 0; c < chunks; ++c) stats += chunkStats[c];
   }

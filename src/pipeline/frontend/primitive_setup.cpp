@@ -9,9 +9,19 @@
 
 namespace softgpu::detail {
 
-ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight) {
-  const Viewport vp = state.viewport.value_or(
-      Viewport{0.0f, 0.0f, static_cast<float>(targetWidth), static_cast<float>(targetHeight), 0.0f, 1.0f});
+int viewportCount(const PipelineState& state) {
+  return state.viewports.empty() ? 1 : static_cast<int>(state.viewports.size());
+}
+
+ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight,
+                                        int viewportIndex) {
+  const Viewport vp = !state.viewports.empty()
+                          ? state.viewports[viewportIndex]
+                          : state.viewport.value_or(Viewport{0.0f, 0.0f, static_cast<float>(targetWidth),
+                                                             static_cast<float>(targetHeight), 0.0f, 1.0f});
+  const std::optional<Rect>& scissorOfAll = state.scissor;
+  const std::optional<Rect> scissor =
+      state.scissors.empty() ? scissorOfAll : std::optional<Rect>(state.scissors[viewportIndex]);
   ViewportTransform t{};
   // Vulkan 25.9: x_w = (w/2) x_ndc + (x + w/2); our NDC has +y up, so y is mirrored.
   t.scaleX = vp.width * 0.5f;
@@ -32,8 +42,8 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
   std::int32_t y0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.y)));
   std::int32_t x1 = static_cast<std::int32_t>(std::min<float>(targetWidth, std::ceil(vp.x + vp.width)));
   std::int32_t y1 = static_cast<std::int32_t>(std::min<float>(targetHeight, std::ceil(vp.y + vp.height)));
-  if (state.scissor) {
-    const Rect& s = *state.scissor;
+  if (scissor) {
+    const Rect& s = *scissor;
     x0 = std::max(x0, s.x);
     y0 = std::max(y0, s.y);
     x1 = std::min<std::int64_t>(x1, std::int64_t(s.x) + s.width);
@@ -103,24 +113,10 @@ void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, 
   }
 }
 
-}  // namespace
-
-SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
-                          const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
-                          float* attributeStorage, RasterPrimitive& out) {
-  const WindowVertex w[3] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp), toWindow(v[2].position, vp)};
-  const std::int64_t area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
-  if (area == 0) return SetupResult::Culled;  // zero area after snapping: no fragments
-  // In the y-down window a positive area is clockwise as seen on screen.
-  const bool counterClockwise = area < 0;
-  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
-  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return SetupResult::Culled;
-
-  out.kind = PrimitiveKind::Triangle;
-  out.frontFacing = front;
-  out.primitiveId = primitiveId;
-  out.draw = &draw;
-
+/// Edge functions and pixel bounds of a triangle of nonzero `area`; false when its bounds
+/// hold no pixel of the viewport.
+bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const ViewportTransform& vp,
+                           RasterPrimitive& out) {
   const std::int64_t orient = area > 0 ? 1 : -1;
   for (int i = 0; i < 3; ++i) {
     const WindowVertex& a = w[(i + 1) % 3];
@@ -139,7 +135,68 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
   sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1);
   sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1);
   setBounds(out, x0, x1, y0, y1, vp);
-  if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
+  return out.minX <= out.maxX && out.minY <= out.maxY;
+}
+
+/// Interpolation planes of a line from window endpoints w0 to w1 (not coincident): the
+/// parameter t = ((p - p0) . d) / |d|^2 along the segment (Vulkan "Basic Line
+/// Segment Rasterization") is linear in window space.
+void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, const ViewportTransform& vp,
+                            RasterPrimitive& out) {
+  const double x0 = static_cast<double>(w0.x) / kSubpixelScale, y0 = static_cast<double>(w0.y) / kSubpixelScale;
+  const double x1 = static_cast<double>(w1.x) / kSubpixelScale, y1 = static_cast<double>(w1.y) / kSubpixelScale;
+  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+  const double ta = dx / len2, tb = dy / len2;
+  out.refX = static_cast<float>(x0);
+  out.refY = static_cast<float>(y0);
+  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb), 0.0f};
+  out.linearB2 = {};
+  const double q0 = w0.invW, q1 = w1.invW;
+  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1), 0.0f};
+  out.perspB2 = {};
+  out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
+  out.depth = {static_cast<float>(ta * (w1.z - w0.z)), static_cast<float>(tb * (w1.z - w0.z)), w0.z};
+  out.minDepth = vp.minDepth;
+  out.maxDepth = vp.maxDepth;
+}
+
+}  // namespace
+
+PolygonFacing polygonFacing(const vec4* clipPositions, int count, const ViewportTransform& vp, CullMode cull,
+                            FrontFace frontFace) {
+  // Twice the signed area by the shoelace formula (for a triangle, setupTriangle's area);
+  // |x|, |y| < 2^23 keep each product below 2^46.
+  std::int64_t area = 0;
+  WindowVertex first = toWindow(clipPositions[0], vp), previous = first;
+  for (int i = 1; i <= count; ++i) {
+    const WindowVertex current = i < count ? toWindow(clipPositions[i], vp) : first;
+    area += previous.x * current.y - current.x * previous.y;
+    previous = current;
+  }
+  if (area == 0) return PolygonFacing::Culled;
+  const bool counterClockwise = area < 0;  // y down: a positive area is clockwise on screen
+  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
+  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return PolygonFacing::Culled;
+  return front ? PolygonFacing::Front : PolygonFacing::Back;
+}
+
+SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
+                          const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
+                          float* attributeStorage, RasterPrimitive& out) {
+  const WindowVertex w[3] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp), toWindow(v[2].position, vp)};
+  const std::int64_t area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
+  if (area == 0) return SetupResult::Culled;  // zero area after snapping: no fragments
+  // In the y-down window a positive area is clockwise as seen on screen.
+  const bool counterClockwise = area < 0;
+  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
+  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return SetupResult::Culled;
+
+  out.kind = PrimitiveKind::Triangle;
+  out.frontFacing = front;
+  out.primitiveId = primitiveId;
+  out.draw = &draw;
+
+  if (!setupTriangleCoverage(w, area, vp, out)) return SetupResult::Culled;
 
   // Screen-linear barycentrics lambda_i = E_i(p) / area, planes in pixels relative to vertex 0
   // (E_1 and E_2 vanish at vertex 0), computed in double and stored as float.
@@ -185,28 +242,49 @@ SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const 
             static_cast<std::int32_t>(std::floor(std::min(y0, y1))),
             static_cast<std::int32_t>(std::floor(std::max(y0, y1))), vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
-
-  // The parameter t along the segment, t = ((p - p0) . d) / |d|^2, is linear in window space.
-  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
-  const double ta = dx / len2, tb = dy / len2;
-  out.refX = out.lineX0;
-  out.refY = out.lineY0;
-  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb), 0.0f};
-  out.linearB2 = {};
-  const double q0 = w[0].invW, q1 = w[1].invW;
-  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1), 0.0f};
-  out.perspB2 = {};
-  out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
-  out.depth = {static_cast<float>(ta * (w[1].z - w[0].z)), static_cast<float>(tb * (w[1].z - w[0].z)), w[0].z};
-  out.minDepth = vp.minDepth;
-  out.maxDepth = vp.maxDepth;
+  setupLineInterpolation(w[0], w[1], vp, out);
   writeAttributes(draw, v[0].varyings, v[1].varyings, nullptr, flatSource, attributeStorage);
   out.attributes = attributeStorage;
   return SetupResult::Rasterize;
 }
 
-SetupResult setupPoint(const SetupVertex& v, const DrawContext& draw, const ViewportTransform& vp, float pointSize,
-                       std::uint32_t primitiveId, float* attributeStorage, RasterPrimitive& out) {
+int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const DrawContext& draw,
+                  const ViewportTransform& vp, float width, std::uint32_t primitiveId, float* attributeStorage,
+                  RasterPrimitive* out) {
+  const WindowVertex w[2] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp)};
+  const std::int64_t dx = w[1].x - w[0].x, dy = w[1].y - w[0].y;
+  if (dx == 0 && dy == 0) return 0;
+  // The major axis is x unless y has the strictly greater extent; the ends lie along the
+  // other axis. Width <= 64 px keeps the corners inside the guard band's bit budget.
+  const bool xMajor = std::abs(dx) >= std::abs(dy);
+  const std::int64_t half = std::llround(static_cast<double>(width) * 0.5 * kSubpixelScale);
+  const std::int64_t ox = xMajor ? 0 : half, oy = xMajor ? half : 0;
+  const auto corner = [&](const WindowVertex& e, std::int64_t sign) {
+    return WindowVertex{e.x + sign * ox, e.y + sign * oy, e.z, e.invW};
+  };
+  const WindowVertex c[4] = {corner(w[0], -1), corner(w[1], -1), corner(w[1], 1), corner(w[0], 1)};
+  // The diagonal c0-c2 splits the parallelogram; the fill rule covers its samples once.
+  const WindowVertex halves[2][3] = {{c[0], c[1], c[2]}, {c[0], c[2], c[3]}};
+  int kept = 0;
+  for (const auto& t : halves) {
+    const std::int64_t area = (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[2].x - t[0].x) * (t[1].y - t[0].y);
+    RasterPrimitive& p = out[kept];
+    if (area == 0 || !setupTriangleCoverage(t, area, vp, p)) continue;
+    p.kind = PrimitiveKind::Triangle;
+    p.frontFacing = true;
+    p.primitiveId = primitiveId;
+    p.draw = &draw;
+    setupLineInterpolation(w[0], w[1], vp, p);
+    p.attributes = attributeStorage;
+    ++kept;
+  }
+  if (kept > 0) writeAttributes(draw, v[0].varyings, v[1].varyings, nullptr, flatSource, attributeStorage);
+  return kept;
+}
+
+SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const DrawContext& draw,
+                       const ViewportTransform& vp, float pointSize, std::uint32_t primitiveId,
+                       float* attributeStorage, RasterPrimitive& out) {
   const WindowVertex w = toWindow(v.position, vp);
   out.kind = PrimitiveKind::Point;
   out.frontFacing = true;
@@ -226,7 +304,7 @@ SetupResult setupPoint(const SetupVertex& v, const DrawContext& draw, const View
   out.depth = {0.0f, 0.0f, w.z};
   out.minDepth = vp.minDepth;
   out.maxDepth = vp.maxDepth;
-  writeAttributes(draw, v.varyings, nullptr, nullptr, v.varyings, attributeStorage);
+  writeAttributes(draw, v.varyings, nullptr, nullptr, flatSource, attributeStorage);
   out.attributes = attributeStorage;
   return SetupResult::Rasterize;
 }

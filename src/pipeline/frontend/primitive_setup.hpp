@@ -23,7 +23,12 @@ struct ViewportTransform {
   std::int32_t x0, y0, x1, y1;
 };
 
-ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight);
+/// The transform of viewport `viewportIndex` (of PipelineState::viewports, or the single
+/// viewport when that is empty) with its scissor.
+ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight,
+                                        int viewportIndex = 0);
+/// How many viewports a primitive may select from (at least 1).
+int viewportCount(const PipelineState& state);
 
 /// A vertex after clipping: clip position and its varyings.
 struct SetupVertex {
@@ -42,7 +47,27 @@ SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const 
                       const ViewportTransform& vp, std::uint32_t primitiveId, float* attributeStorage,
                       RasterPrimitive& out);
 
-SetupResult setupPoint(const SetupVertex& v, const DrawContext& draw, const ViewportTransform& vp, float pointSize,
-                       std::uint32_t primitiveId, float* attributeStorage, RasterPrimitive& out);
+/// `flatSource`: the provoking vertex's varyings (the point's own for point lists; the
+/// triangle's provoking vertex in polygon mode Point).
+SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const DrawContext& draw,
+                       const ViewportTransform& vp, float pointSize, std::uint32_t primitiveId,
+                       float* attributeStorage, RasterPrimitive& out);
+
+/// A line wider or narrower than one pixel as Vulkan's non-strict wide line ("Wide
+/// Lines", strictLines false): the parallelogram whose two ends are segments of length
+/// `width` along the minor axis, centered on the snapped endpoints (offsets rounded to 1/256
+/// px), rasterized as two triangles by the triangle rules. Varyings, depth and 1/w follow
+/// the line's parameter as in setupLine. Writes up to two triangles to out[0], out[1] and their shared
+/// attributes to attributeStorage; returns how many to bin (0 when nothing is covered).
+int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const DrawContext& draw,
+                  const ViewportTransform& vp, float width, std::uint32_t primitiveId, float* attributeStorage,
+                  RasterPrimitive* out);
+
+/// Facing of a polygon (a triangle, or the polygon clipping made of it) from the sign of its
+/// area over the snapped window vertices, as setupTriangle decides it for fill mode (Vulkan
+/// "Basic Polygon Rasterization"). Culled when the area is zero or `cull` drops it.
+enum class PolygonFacing { Front, Back, Culled };
+PolygonFacing polygonFacing(const vec4* clipPositions, int count, const ViewportTransform& vp, CullMode cull,
+                            FrontFace frontFace);
 
 }  // namespace softgpu::detail
