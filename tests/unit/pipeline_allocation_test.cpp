@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
 #include "softgpu/scene/builtin_models.hpp"
@@ -56,6 +57,74 @@ TEST(PipelineAllocation, SteadyStateFramesDoNotAllocate) {
           << "threads " << threads << ", mode " << shadingModeName(mode);
     }
   }
+}
+
+TEST(PipelineAllocation, PolygonModesDoNotAllocate) {
+  for (const PolygonMode mode : {PolygonMode::Line, PolygonMode::Point}) {
+    Device device(DeviceOptions{.threads = 2});
+    const Mesh mesh = makeTeapot(8);
+    MeshRenderSettings settings;
+    settings.width = 320;
+    settings.height = 200;
+    settings.polygonMode = mode;
+    settings.lineWidth = 2.5f;
+    settings.pointSize = 3.0f;
+    settings.camera = frameBounds(computeBounds(mesh));
+    MeshRenderer renderer(device, mesh, settings);
+    allocationsDuring(renderer, 3);
+    EXPECT_EQ(allocationsDuring(renderer, 5), 0) << (mode == PolygonMode::Line ? "line" : "point");
+  }
+}
+
+/// Writes the instance index as the viewport index.
+struct ViewportPerInstance {
+  template <class F> struct Varyings {};
+  Varyings<float> vertex(const VertexInput& in, vec4& clip, VertexBuiltins& builtins) const {
+    clip = in.attribute(0);
+    builtins.viewportIndex = in.instanceIndex;
+    return {};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>&, FragmentOutput<F>& out) const {
+    out.color[0] = {F(1.0f), F(1.0f), F(1.0f), F(1.0f)};
+  }
+};
+
+TEST(PipelineAllocation, RestartIndirectAndViewportsDoNotAllocate) {
+  Device device(DeviceOptions{.threads = 2});
+  PipelineState state;
+  state.vertexLayout.bindings = {{0, sizeof(vec4), InputRate::Vertex}};
+  state.vertexLayout.attributes = {{0, 0, VertexFormat::Float4, 0}};
+  state.topology = Topology::TriangleStrip;
+  state.primitiveRestartEnable = true;
+  state.viewports = {{0, 0, 64, 64, 0, 1}, {64, 0, 64, 64, 0, 1}};
+  const auto pipeline = device.createPipeline<ViewportPerInstance>(state);
+  std::vector<vec4> vertices;
+  std::vector<std::uint32_t> indices;
+  for (int i = 0; i < 6000; ++i) {
+    vertices.push_back({-1.0f + 2.0f * float(i / 2) / 3000.0f, (i % 2) ? 0.5f : -0.5f, 0.5f, 1.0f});
+    indices.push_back(i % 700 == 699 ? 0xFFFFFFFFu : static_cast<std::uint32_t>(i));
+  }
+  const Buffer vb = Buffer::fromVector(vertices), ib = Buffer::fromVector(indices);
+  const DrawIndexedIndirectCommand params{static_cast<std::uint32_t>(indices.size()), 2, 0, 0, 0};
+  const Buffer indirect = Buffer::fromSpan(std::span(&params, 1));
+  Image color(Format::RGBA8_UNORM, 128, 64);
+  CommandBuffer commands;
+  const auto frames = [&](int n) {
+    const long before = gAllocations.load();
+    for (int i = 0; i < n; ++i) {
+      commands.reset();
+      commands.beginRendering(RenderTarget::of(&color));
+      commands.bindPipeline(pipeline);
+      commands.bindVertexBuffer(0, vb);
+      commands.bindIndexBuffer(ib, IndexType::U32);
+      commands.drawIndexedIndirect(indirect, 0);
+      commands.endRendering();
+      device.queue().submit(commands).wait();
+    }
+    return gAllocations.load() - before;
+  };
+  frames(3);
+  EXPECT_EQ(frames(5), 0);
 }
 
 }  // namespace
