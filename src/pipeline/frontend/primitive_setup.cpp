@@ -95,24 +95,6 @@ void setBounds(RasterPrimitive& p, std::int32_t x0, std::int32_t x1, std::int32_
   p.maxY = std::min(p.maxY, vp.y1 - 1);
 }
 
-/// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2, with
-/// flat components taken from the provoking vertex and their differences zero.
-void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, const float* v2,
-                     const float* flatSource, float* out) {
-  const int n = draw.kernels->varyingFloats;
-  for (int k = 0; k < n; ++k) {
-    if (draw.kernels->interpolation[k] == Interpolation::Flat) {
-      out[k] = flatSource[k];
-      out[n + k] = 0.0f;
-      out[2 * n + k] = 0.0f;
-    } else {
-      out[k] = v0[k];
-      out[n + k] = v1 ? v1[k] - v0[k] : 0.0f;
-      out[2 * n + k] = v2 ? v2[k] - v0[k] : 0.0f;
-    }
-  }
-}
-
 /// Edge functions and pixel bounds of a triangle of nonzero `area`; false when its bounds
 /// hold no pixel of the viewport.
 bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const ViewportTransform& vp,
@@ -160,25 +142,25 @@ void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, cons
   out.maxDepth = vp.maxDepth;
 }
 
-}  // namespace
-
-PolygonFacing polygonFacing(const vec4* clipPositions, int count, const ViewportTransform& vp, CullMode cull,
-                            FrontFace frontFace) {
-  // Twice the signed area by the shoelace formula (for a triangle, setupTriangle's area);
-  // |x|, |y| < 2^23 keep each product below 2^46.
-  std::int64_t area = 0;
-  WindowVertex first = toWindow(clipPositions[0], vp), previous = first;
-  for (int i = 1; i <= count; ++i) {
-    const WindowVertex current = i < count ? toWindow(clipPositions[i], vp) : first;
-    area += previous.x * current.y - current.x * previous.y;
-    previous = current;
+/// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2, with
+/// flat components taken from the provoking vertex and their differences zero.
+void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, const float* v2,
+                     const float* flatSource, float* out) {
+  const int n = draw.kernels->varyingFloats;
+  for (int k = 0; k < n; ++k) {
+    if (draw.kernels->interpolation[k] == Interpolation::Flat) {
+      out[k] = flatSource[k];
+      out[n + k] = 0.0f;
+      out[2 * n + k] = 0.0f;
+    } else {
+      out[k] = v0[k];
+      out[n + k] = v1 ? v1[k] - v0[k] : 0.0f;
+      out[2 * n + k] = v2 ? v2[k] - v0[k] : 0.0f;
+    }
   }
-  if (area == 0) return PolygonFacing::Culled;
-  const bool counterClockwise = area < 0;  // y down: a positive area is clockwise on screen
-  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
-  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return PolygonFacing::Culled;
-  return front ? PolygonFacing::Front : PolygonFacing::Back;
 }
+
+}  // namespace
 
 SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
                           const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
@@ -307,6 +289,24 @@ SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const Draw
   writeAttributes(draw, v.varyings, nullptr, nullptr, flatSource, attributeStorage);
   out.attributes = attributeStorage;
   return SetupResult::Rasterize;
+}
+
+PolygonFacing polygonFacing(const vec4* clipPositions, int count, const ViewportTransform& vp, CullMode cull,
+                            FrontFace frontFace) {
+  // Twice the signed area by the shoelace formula (for a triangle, setupTriangle's area);
+  // |x|, |y| < 2^23 keep each product below 2^46.
+  std::int64_t area = 0;
+  WindowVertex first = toWindow(clipPositions[0], vp), previous = first;
+  for (int i = 1; i <= count; ++i) {
+    const WindowVertex current = i < count ? toWindow(clipPositions[i], vp) : first;
+    area += previous.x * current.y - current.x * previous.y;
+    previous = current;
+  }
+  if (area == 0) return PolygonFacing::Culled;
+  const bool counterClockwise = area < 0;  // y down: a positive area is clockwise on screen
+  const bool front = counterClockwise == (frontFace == FrontFace::CounterClockwise);
+  if ((cull == CullMode::Back && !front) || (cull == CullMode::Front && front)) return PolygonFacing::Culled;
+  return front ? PolygonFacing::Front : PolygonFacing::Back;
 }
 
 }  // namespace softgpu::detail
