@@ -9,27 +9,31 @@ namespace softgpu::detail {
 
 namespace {
 
-/// Block masks of one tile (at most 256 / 8 = 32 blocks a side).
+/// Block masks of the 8x8 blocks of a tile that a line's clipped bounds touch (at most
+/// 256 / 8 = 32 blocks a side); only those are cleared and emitted, which keeps short lines
+/// (wireframes) cheap.
 class TileBlockMasks {
  public:
-  explicit TileBlockMasks(const Rect& tile) : tile_(tile), blocksX_((tile.width + kBlockSize - 1) / kBlockSize) {
-    masks_.fill(0);
+  TileBlockMasks(const Rect& tile, std::int32_t minX, std::int32_t minY, std::int32_t maxX, std::int32_t maxY)
+      : originX_(tile.x + (minX - tile.x) / kBlockSize * kBlockSize),
+        originY_(tile.y + (minY - tile.y) / kBlockSize * kBlockSize),
+        blocksX_((maxX - originX_) / kBlockSize + 1), blocksY_((maxY - originY_) / kBlockSize + 1) {
+    std::fill_n(masks_.begin(), blocksX_ * blocksY_, BlockMask{0});
   }
   void set(std::int32_t x, std::int32_t y) {
-    const int lx = x - tile_.x, ly = y - tile_.y;
+    const int lx = x - originX_, ly = y - originY_;
     masks_[(ly / kBlockSize) * blocksX_ + lx / kBlockSize] |= BlockMask{1} << ((ly % kBlockSize) * 8 + lx % kBlockSize);
   }
   void emit(QuadEmitter& emitter) const {
-    const int blocksY = (tile_.height + kBlockSize - 1) / kBlockSize;
-    for (int by = 0; by < blocksY; ++by)
+    for (int by = 0; by < blocksY_; ++by)
       for (int bx = 0; bx < blocksX_; ++bx)
         if (const BlockMask m = masks_[by * blocksX_ + bx])
-          emitter.emitBlock(tile_.x + bx * kBlockSize, tile_.y + by * kBlockSize, m);
+          emitter.emitBlock(originX_ + bx * kBlockSize, originY_ + by * kBlockSize, m);
   }
 
  private:
-  Rect tile_;
-  int blocksX_;
+  std::int32_t originX_, originY_;  ///< the first touched block's top-left pixel
+  int blocksX_, blocksY_;
   std::array<BlockMask, 32 * 32> masks_;
 };
 
@@ -39,7 +43,7 @@ void rasterizeLine(const RasterPrimitive& l, const Rect& tile, QuadEmitter& emit
   const std::int32_t minX = std::max(l.minX, tile.x), maxX = std::min(l.maxX, tile.x + tile.width - 1);
   const std::int32_t minY = std::max(l.minY, tile.y), maxY = std::min(l.maxY, tile.y + tile.height - 1);
   if (minX > maxX || minY > maxY) return;
-  TileBlockMasks masks(tile);
+  TileBlockMasks masks(tile, minX, minY, maxX, maxY);
   const double x0 = l.lineX0, y0 = l.lineY0, x1 = l.lineX1, y1 = l.lineY1;
   const double dx = x1 - x0, dy = y1 - y0;
   const bool xMajor = std::abs(dx) >= std::abs(dy);
