@@ -65,12 +65,6 @@ float parseFloatBetween(std::string_view text, float lo, float hi) {
   return value;
 }
 
-float parseFloatAboveUpTo(std::string_view text, float lo, float hi) {
-  const float value = parseFiniteFloat(text);
-  if (!(value > lo && value <= hi)) fail("a number with " + numberText(lo) + " < value <= " + numberText(hi), text);
-  return value;
-}
-
 int parseIntBetween(std::string_view text, int lo, int hi) {
   const std::optional<int> value = parseNumber<int>(text);
   if (!value || *value < lo || *value > hi)
@@ -101,6 +95,12 @@ bool parseOnOff(std::string_view text) {
   if (text == "on") return true;
   if (text == "off") return false;
   fail("on or off", text);
+}
+
+float parseFloatAboveUpTo(std::string_view text, float lo, float hi) {
+  const float value = parseFiniteFloat(text);
+  if (!(value > lo && value <= hi)) fail("a number with " + numberText(lo) + " < value <= " + numberText(hi), text);
+  return value;
 }
 
 Size parseSize(std::string_view text) {

@@ -24,8 +24,6 @@ namespace softgpu::cli {
 /// A finite decimal float with lo < value < hi (NaN and infinities are rejected: no option of
 /// ours means them).
 float parseFloatBetween(std::string_view text, float lo, float hi);
-/// A finite decimal float with lo < value <= hi.
-float parseFloatAboveUpTo(std::string_view text, float lo, float hi);
 /// A decimal integer with lo <= value <= hi.
 int parseIntBetween(std::string_view text, int lo, int hi);
 /// Three finite floats "x,y,z".
@@ -36,6 +34,8 @@ vec3 parseColor(std::string_view text);
 vec3 parseDirection(std::string_view text);
 /// on -> true, off -> false.
 bool parseOnOff(std::string_view text);
+/// A finite decimal float with lo < value <= hi.
+float parseFloatAboveUpTo(std::string_view text, float lo, float hi);
 
 struct Size {
   int width = 0;

@@ -170,11 +170,11 @@ struct MeshRenderer::Impl {
     state.vertexLayout.attributes = {{0, 0, VertexFormat::Float4, offsetof(render::MeshVertex, position)},
                                      {1, 0, VertexFormat::Float3, offsetof(render::MeshVertex, normal)}};
     state.topology = Topology::TriangleList;
-    state.cullMode = s.cull;
-    state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
     state.polygonMode = s.polygonMode;
     state.lineWidth = s.lineWidth;
     state.pointSize = s.pointSize;
+    state.cullMode = s.cull;
+    state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
     draw = makeModeDraw(s.shading, device, state);
     uniforms = makeUniforms(s);
   }

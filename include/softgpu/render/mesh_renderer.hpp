@@ -41,16 +41,16 @@ struct MeshRenderSettings {
   Camera camera;
   ShadingMode shading = ShadingMode::Phong;
   CullMode cull = CullMode::None;
+  /// Triangles filled, as wireframe (Line) or as their vertices (Point); see PipelineState.
+  PolygonMode polygonMode = PolygonMode::Fill;
+  float lineWidth = 1.0f;  ///< wireframe line width in pixels, (0, kMaxLineWidth]
+  float pointSize = 1.0f;  ///< point side in pixels, (0, kMaxPointSize]
   bool depthTest = true;
   vec3 color{1.0f};          ///< material color (linear)
   vec3 background{0.0f};     ///< clear color (linear); id mode always clears to 0
   vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
   /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
   bool clipSpace = false;
-  /// Triangles filled, as wireframe (Line) or as their vertices (Point); see PipelineState.
-  PolygonMode polygonMode = PolygonMode::Fill;
-  float lineWidth = 1.0f;  ///< wireframe line width in pixels, (0, kMaxLineWidth]
-  float pointSize = 1.0f;  ///< point side in pixels, (0, kMaxPointSize]
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.
