@@ -2,6 +2,7 @@
 // by the application. Row 0 is the top of the image.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -37,9 +38,11 @@ class Image {
 
   /// Readback helpers (row 0 = top).
   vec4 readColor(int x, int y) const;
+  /// Integer (UINT) formats: the stored integers (missing channels 0, alpha 1); ApiError otherwise.
+  std::array<std::uint32_t, 4> readUint(int x, int y) const;
   float readDepth(int x, int y) const;
-  /// The image as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes, float
-  /// formats are clamped to [0, 1] and rounded).
+  /// The image as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes, other
+  /// formats' decoded values are clamped to [0, 1] and rounded; missing channels 0, alpha 255).
   std::vector<std::uint8_t> readRGBA8() const;
   /// Depth or R32F images as floats, row 0 = top.
   std::vector<float> readFloats() const;

@@ -30,6 +30,7 @@ void Image::clear(const vec4& value) {
 void Image::clearDepth(float depth) { clear({depth, 0.0f, 0.0f, 1.0f}); }
 
 vec4 Image::readColor(int x, int y) const { return decodeColor(format_, texel(x, y)); }
+std::array<std::uint32_t, 4> Image::readUint(int x, int y) const { return decodeUint(format_, texel(x, y)); }
 float Image::readDepth(int x, int y) const { return decodeDepth(format_, texel(x, y)); }
 
 std::vector<std::uint8_t> Image::readRGBA8() const {
@@ -42,6 +43,12 @@ std::vector<std::uint8_t> Image::readRGBA8() const {
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       const vec4 c = readColor(x, y);
+      if (formatClass(format_) == FormatClass::Srgb) {
+        for (int ch = 0; ch < 4; ++ch)
+          out[i++] = ch < 3 && ch < channelCount(format_) ? detail::linearToSrgb8(c[ch])
+                                                         : static_cast<std::uint8_t>(std::lrint(c[ch] * 255.0f));
+        continue;
+      }
       for (int ch = 0; ch < 4; ++ch) {
         const float v = std::clamp(c[ch], 0.0f, 1.0f);
         out[i++] = static_cast<std::uint8_t>(std::lrint(std::isnan(c[ch]) ? 0.0f : v * 255.0f));
