@@ -31,6 +31,9 @@ class PipelineBase {
   };
   /// Checks the state (throws ApiError naming the bad field); implemented in src/pipeline.
   static void validate(const PipelineState& state);
+  /// Checks the color blend state for a shader with `colorOutputs` outputs that does or does
+  /// not write a second source (dual-source blending); in src/pipeline/color_blend_validation.cpp.
+  static void validateColorBlend(const PipelineState& state, int colorOutputs, bool dualSourceBlend);
   std::shared_ptr<const Data> data_;
 };
 
@@ -43,6 +46,7 @@ template <Shader S> class Pipeline : public PipelineBase {
                       std::is_empty_v<typename S::template Varyings<float>>,
                   "Varyings<float> must hold only float members");
     validate(state);
+    validateColorBlend(state, detail::shaderColorOutputs<S>(), detail::shaderDualSourceBlend<S>());
     auto data = std::make_shared<Data>();
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "softgpu/color_blend_state.hpp"
 #include "softgpu/math/clip_depth_range.hpp"
 
 namespace softgpu {
@@ -85,6 +86,8 @@ struct PipelineState {
   float pointSize = 1.0f;
   DepthState depth;
   std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
+  /// Blending and logic ops (include/softgpu/color_blend_state.hpp).
+  ColorBlendState colorBlend;
 };
 
 }  // namespace softgpu

@@ -12,7 +12,9 @@
 //
 // Optional static members: `writesDepth` and `mayDiscard` (bool, default false: they decide
 // between early and late depth testing), `colorOutputs` (int, default 1) and `interpolation` (a std::array<Interpolation, K>
-// giving the qualifier of the first K floats of Varyings; the rest are perspective-correct).
+// giving the qualifier of the first K floats of Varyings; the rest are perspective-correct),
+// `dualSourceBlend` (bool, default false: the shader writes FragmentOutput::color1, the
+// second source that the Src1* blend factors of attachment 0 read).
 #pragma once
 
 #include <array>
@@ -65,6 +67,9 @@ template <class F, class V> struct FragmentInput {
 template <class F, int Colors = 1> struct FragmentOutput {
   static_assert(Colors >= 1 && Colors <= kMaxColorAttachments);
   std::array<vec4T<F>, Colors> color{};
+  /// The second source of attachment 0 for dual-source blending (the Src1* blend factors);
+  /// read only when the shader declares `static constexpr bool dualSourceBlend = true`.
+  vec4T<F> color1{};
   F depth{};
   Mask<F> discarded{};
 
@@ -85,6 +90,10 @@ template <class S> constexpr bool shaderWritesDepth() {
 template <class S> constexpr int shaderColorOutputs() {
   if constexpr (requires { S::colorOutputs; }) return S::colorOutputs;
   return 1;
+}
+template <class S> constexpr bool shaderDualSourceBlend() {
+  if constexpr (requires { S::dualSourceBlend; }) return S::dualSourceBlend;
+  return false;
 }
 template <class S> constexpr bool shaderMayDiscard() {
   if constexpr (requires { S::mayDiscard; }) return S::mayDiscard;

@@ -88,7 +88,7 @@ template <class S>
   }
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return;
-  writeColorLanes(attachments, state, out.color, batch, layout, live);
+  writeColorLanes(attachments, state, out, batch, layout, live);
 }
 
 }  // namespace softgpu::detail
