@@ -65,6 +65,12 @@ float parseFloatBetween(std::string_view text, float lo, float hi) {
   return value;
 }
 
+float parseUnitFloat(std::string_view text) {
+  const std::optional<float> value = parseNumber<float>(text);
+  if (!value || !(*value >= 0.0f && *value <= 1.0f)) fail("a number from 0 to 1", text);
+  return *value;
+}
+
 int parseIntBetween(std::string_view text, int lo, int hi) {
   const std::optional<int> value = parseNumber<int>(text);
   if (!value || *value < lo || *value > hi)

@@ -24,6 +24,8 @@ namespace softgpu::cli {
 /// A finite decimal float with lo < value < hi (NaN and infinities are rejected: no option of
 /// ours means them).
 float parseFloatBetween(std::string_view text, float lo, float hi);
+/// A finite decimal float from 0 to 1, both included.
+float parseUnitFloat(std::string_view text);
 /// A decimal integer with lo <= value <= hi.
 int parseIntBetween(std::string_view text, int lo, int hi);
 /// Three finite floats "x,y,z".

@@ -42,6 +42,9 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
   return choices;
 }
 
+constexpr std::array<Choice<BlendMode>, 3> kBlendChoices{
+    {{"off", BlendMode::Off}, {"alpha", BlendMode::Alpha}, {"additive", BlendMode::Additive}}};
+
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
 
@@ -202,6 +205,14 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
       "faces to discard (default none)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
+  addParsedOption(
+      cmd, "--blend", o.settings.blend,
+      [](std::string_view value) { return parseChoice<BlendMode>(value, kBlendChoices); },
+      joined(choiceNames<BlendMode>(kBlendChoices), "|"),
+      "blend triangles in face order onto the background: alpha = src_alpha, one_minus_src_alpha; additive = "
+      "one, one (default off); the depth test stays as set");
+  addParsedOption(cmd, "--opacity", o.settings.opacity, parseUnitFloat, "A",
+                  "alpha of every fragment, 0..1 (default 1); matters with --blend");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",
                   "material color, 0..1 (default " + text(defaults.color) + ")");
   addParsedOption(cmd, "--background", o.settings.background, parseColor, "R,G,B",

@@ -9,6 +9,7 @@
 
 #include "shading/mesh_shaders.hpp"
 #include "softgpu/device.hpp"
+#include "softgpu/error.hpp"
 #include "softgpu/math/projection.hpp"
 
 namespace softgpu {
@@ -87,6 +88,7 @@ render::MeshUniforms makeUniforms(const MeshRenderSettings& s) {
   render::MeshUniforms u;
   u.color = s.color;
   u.lightDir = normalize(s.lightDir);
+  u.opacity = s.opacity;
   if (s.clipSpace) return u;  // identity transforms: positions are clip space already
   // Built in double and used as float, as the llvmpipe reference does.
   const Camera& c = s.camera;
@@ -158,6 +160,7 @@ struct MeshRenderer::Impl {
 
   Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
       : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
+    if (!(s.opacity >= 0.0f && s.opacity <= 1.0f)) throw ApiError("MeshRenderer: opacity must lie in [0, 1]");
     std::vector<render::MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
     buildVertices(mesh, s.shading == ShadingMode::Flat, vertices, indices);
@@ -172,6 +175,8 @@ struct MeshRenderer::Impl {
     state.topology = Topology::TriangleList;
     state.cullMode = s.cull;
     state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
+    if (s.blend == BlendMode::Alpha) state.colorBlend.attachments[0] = ColorBlendAttachment::alpha();
+    if (s.blend == BlendMode::Additive) state.colorBlend.attachments[0] = ColorBlendAttachment::additive();
     draw = makeModeDraw(s.shading, device, state);
     uniforms = makeUniforms(s);
   }
@@ -180,7 +185,8 @@ struct MeshRenderer::Impl {
     const bool idLike = settings.shading == ShadingMode::Id || settings.shading == ShadingMode::Depth;
     const vec3 bg = idLike ? vec3{0.0f} : settings.background;
     ClearValues clear;
-    clear.color[0] = vec4{bg, 1.0f};
+    // Blending starts from a background of alpha 0, as lpref's does.
+    clear.color[0] = vec4{bg, settings.blend == BlendMode::Off ? 1.0f : 0.0f};
     clear.depth = 1.0f;
     commands.reset();
     commands.beginRendering(RenderTarget::of(&color, &depth), clear);

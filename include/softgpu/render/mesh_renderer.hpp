@@ -18,6 +18,10 @@ class Device;
 
 enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id };
 
+/// How triangles combine with what is drawn before them (lpref's --blend): off writes,
+/// alpha is "over" (src_alpha, one_minus_src_alpha), additive is one, one; both add.
+enum class BlendMode { Off, Alpha, Additive };
+
 /// Parses "phong", "gouraud", ... ; std::nullopt for an unknown name.
 std::optional<ShadingMode> parseShadingMode(std::string_view name);
 std::string_view shadingModeName(ShadingMode mode);
@@ -47,6 +51,11 @@ struct MeshRenderSettings {
   vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
   /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
   bool clipSpace = false;
+  /// Blending in face order onto the background (cleared with alpha 0 when on), every
+  /// shading mode writing alpha = opacity. The depth test stays as set (hidden faces do not
+  /// blend). Depth mode's preview comes from the depth buffer, so blending leaves it alone.
+  BlendMode blend = BlendMode::Off;
+  float opacity = 1.0f;
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.

@@ -19,6 +19,7 @@ struct MeshUniforms {
   mat3 normalMatrix;   ///< object -> view space for normals
   vec3 color{1.0f};
   vec3 lightDir{0.0f, 0.0f, 1.0f};  ///< unit, view space, towards the light
+  float opacity = 1.0f;             ///< the alpha every shading mode writes
 };
 
 /// Shared vertex work: clip position from the MVP.
@@ -45,7 +46,7 @@ struct PhongShader {
     if (!in.frontFacing) n = -n;
     const vec3T<F> v = -normalize(in.varyings.viewPosition);
     const F c = blinnPhong(n, vec3T<F>(u.lightDir), v);
-    out.color[0] = {c * u.color.x, c * u.color.y, c * u.color.z, F(1.0f)};
+    out.color[0] = {c * u.color.x, c * u.color.y, c * u.color.z, F(u.opacity)};
   }
 };
 
@@ -66,7 +67,7 @@ struct GouraudShader {
   }
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const vec3T<F>& c = in.frontFacing ? in.varyings.front : in.varyings.back;
-    out.color[0] = {c.x, c.y, c.z, F(1.0f)};
+    out.color[0] = {c.x, c.y, c.z, F(u.opacity)};
   }
 };
 
@@ -79,7 +80,7 @@ struct UnlitShader {
     return {};
   }
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>&, FragmentOutput<F>& out) const {
-    out.color[0] = {F(u.color.x), F(u.color.y), F(u.color.z), F(1.0f)};
+    out.color[0] = {F(u.color.x), F(u.color.y), F(u.color.z), F(u.opacity)};
   }
 };
 
@@ -96,7 +97,7 @@ struct NormalShader {
   }
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const vec3T<F> n = normalize(in.varyings.normal) * F(0.5f) + vec3T<F>(F(0.5f));
-    out.color[0] = {n.x, n.y, n.z, F(1.0f)};
+    out.color[0] = {n.x, n.y, n.z, F(u.opacity)};
   }
 };
 
@@ -112,7 +113,7 @@ struct IdShader {
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const std::uint32_t id = in.primitiveId + 1;
     const auto byte = [](std::uint32_t b) { return F(static_cast<float>(b & 255u) / 255.0f); };
-    out.color[0] = {byte(id >> 16), byte(id >> 8), byte(id), F(1.0f)};
+    out.color[0] = {byte(id >> 16), byte(id >> 8), byte(id), F(u.opacity)};
   }
 };
 
