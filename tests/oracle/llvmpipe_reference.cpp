@@ -40,6 +40,17 @@ constexpr const char* kCountFragmentShader = R"(#version 330 core
 out vec4 color;
 void main() { color = vec4(1.0 / 255.0); })";
 
+// The blend pass: a flat color per triangle from vertex attribute 1.
+constexpr const char* kColorVertexShader = R"(#version 330 core
+layout(location = 0) in vec4 clipPosition;
+layout(location = 1) in vec4 vertexColor;
+flat out vec4 triangleColor;
+void main() { gl_Position = clipPosition; triangleColor = vertexColor; })";
+constexpr const char* kColorFragmentShader = R"(#version 330 core
+flat in vec4 triangleColor;
+out vec4 color;
+void main() { color = triangleColor; })";
+
 // Where softgpu's viewport sits in llvmpipe's canvas, and how clip positions move there.
 struct CanvasMapping {
   int width, height, margin;
@@ -96,9 +107,9 @@ GLuint compileShader(GLenum stage, const char* source) {
   return shader;
 }
 
-GLuint linkProgram(const char* fragmentSource) {
+GLuint linkProgram(const char* fragmentSource, const char* vertexSource = kVertexShader) {
   const GLuint program = glCreateProgram();
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, vertexSource);
   const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragmentSource);
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -136,13 +147,17 @@ void throwOnGlError(const char* where) {
 }  // namespace
 
 struct LlvmpipeReference::DrawRequest {
-  enum class Pass { Ids, Counts };
+  enum class Pass { Ids, Counts, Blend };
   const std::vector<ClipPosition>& positions;
   const std::vector<std::uint32_t>& indices;
   CanvasMapping mapping;
   ClipDepthRange clipDepth;
   Pass pass;
   bool depthTest;
+  // The blend pass only.
+  const std::vector<std::array<float, 4>>* colors = nullptr;
+  BlendPreset blend = BlendPreset::Alpha;
+  std::array<float, 4> clearColor{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
 struct LlvmpipeReference::Context {
@@ -153,8 +168,8 @@ struct LlvmpipeReference::Context {
   std::string renderer;
   GLint maxCanvasSize = 0;
   PFNGLCLIPCONTROLPROC clipControl = nullptr;
-  GLuint idProgram = 0, countProgram = 0;
-  GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0;
+  GLuint idProgram = 0, countProgram = 0, colorProgram = 0;
+  GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0, colorVertexBuffer = 0;
   GLuint framebuffer = 0, colorBuffer = 0, depthBuffer = 0;
   int canvasWidth = 0, canvasHeight = 0;
 
@@ -194,8 +209,10 @@ struct LlvmpipeReference::Context {
     maxCanvasSize = std::min({maxCanvasSize, maxViewport[0], maxViewport[1]});
     idProgram = linkProgram(kIdFragmentShader);
     countProgram = linkProgram(kCountFragmentShader);
+    colorProgram = linkProgram(kColorFragmentShader, kColorVertexShader);
     glGenVertexArrays(1, &vertexArray);
     glGenBuffers(1, &vertexBuffer);
+    glGenBuffers(1, &colorVertexBuffer);
     glGenBuffers(1, &indexBuffer);
     glGenFramebuffers(1, &framebuffer);
     glGenRenderbuffers(1, &colorBuffer);
@@ -275,6 +292,21 @@ std::vector<std::uint8_t> LlvmpipeReference::renderTriangleCoverageCounts(
   return counts;
 }
 
+std::vector<std::uint8_t> LlvmpipeReference::renderBlendedTriangles(
+    const std::vector<ClipPosition>& clipPositions, const std::vector<std::array<float, 4>>& vertexColors,
+    const std::vector<std::uint32_t>& indices, int width, int height, const BlendRenderOptions& options) {
+  validateArguments(clipPositions, indices, width, height, options.margin);
+  if (vertexColors.size() != clipPositions.size())
+    throw std::invalid_argument("llvmpipe oracle: one color per vertex is needed");
+  const CanvasMapping mapping{width, height, options.margin, options.mirrorForTopLeftRule};
+  DrawRequest request{clipPositions, indices, mapping, options.clipDepth, DrawRequest::Pass::Blend,
+                      /*depthTest=*/false};
+  request.colors = &vertexColors;
+  request.blend = options.blend;
+  request.clearColor = options.clearColor;
+  return drawRgba(request);
+}
+
 std::size_t LlvmpipeReference::trianglesClippedByCanvas(const std::vector<ClipPosition>& clipPositions,
                                                         const std::vector<std::uint32_t>& indices, int width,
                                                         int height, int margin) {
@@ -312,7 +344,17 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
                request.indices.data(), GL_STREAM_DRAW);
 
   const bool ids = request.pass == DrawRequest::Pass::Ids;
-  glUseProgram(ids ? ctx.idProgram : ctx.countProgram);
+  const bool blendPass = request.pass == DrawRequest::Pass::Blend;
+  if (blendPass) {
+    glBindBuffer(GL_ARRAY_BUFFER, ctx.colorVertexBuffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(request.colors->size() * sizeof(std::array<float, 4>)),
+                 request.colors->data(), GL_STREAM_DRAW);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(std::array<float, 4>), nullptr);
+    glEnableVertexAttribArray(1);
+  } else {
+    glDisableVertexAttribArray(1);
+  }
+  glUseProgram(ids ? ctx.idProgram : blendPass ? ctx.colorProgram : ctx.countProgram);
   glViewport(0, 0, canvasWidth, canvasHeight);
   glDepthRange(0.0, 1.0);
   ctx.clipControl(GL_LOWER_LEFT,
@@ -337,9 +379,11 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
   } else {
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
+    if (blendPass && request.blend == BlendPreset::Alpha) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    else glBlendFunc(GL_ONE, GL_ONE);
   }
-  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  const std::array<float, 4> clear = blendPass ? request.clearColor : std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
+  glClearColor(clear[0], clear[1], clear[2], clear[3]);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!request.indices.empty())

@@ -60,6 +60,19 @@ struct CoverageRenderOptions {
   ClipDepthRange clipDepth = ClipDepthRange::ZeroToOne;
 };
 
+/// Blending of renderBlendedTriangles, with glBlendEquation(GL_FUNC_ADD): Alpha is
+/// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), Additive glBlendFunc(GL_ONE, GL_ONE)
+/// (what lpref's --blend alpha|additive set).
+enum class BlendPreset { Alpha, Additive };
+
+struct BlendRenderOptions {
+  BlendPreset blend = BlendPreset::Alpha;
+  std::array<float, 4> clearColor{0.0f, 0.0f, 0.0f, 0.0f};
+  int margin = 0;
+  bool mirrorForTopLeftRule = true;
+  ClipDepthRange clipDepth = ClipDepthRange::ZeroToOne;
+};
+
 /// One OSMesa core-profile context, created on first use and reused by every call. Not
 /// thread-safe: use an instance from one thread (an OSMesa context is current per thread).
 class LlvmpipeReference {
@@ -83,6 +96,14 @@ class LlvmpipeReference {
   std::vector<std::uint8_t> renderTriangleCoverageCounts(const std::vector<ClipPosition>& clipPositions,
                                                          const std::vector<std::uint32_t>& indices, int width,
                                                          int height, const CoverageRenderOptions& options = {});
+
+  /// Draws the triangles in index order, each fragment colored with its triangle's color
+  /// (flat; give a triangle's three vertices the same color), blended into an RGBA8 target cleared to
+  /// options.clearColor, no depth test; returns RGBA8, 4 bytes per pixel, row 0 = top.
+  std::vector<std::uint8_t> renderBlendedTriangles(const std::vector<ClipPosition>& clipPositions,
+                                                   const std::vector<std::array<float, 4>>& vertexColors,
+                                                   const std::vector<std::uint32_t>& indices, int width, int height,
+                                                   const BlendRenderOptions& options = {});
 
   /// GL_RENDERER of the context (creates it), e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string renderer();
