@@ -376,4 +376,39 @@ void BM_KernelFragmentShade(benchmark::State& state) {
 }
 BENCHMARK(BM_KernelFragmentShade);
 
+/// The color output stage alone over one 64x64 tile of full batches: arg 0 = the format
+/// (0 RGBA8_UNORM, 1 RGBA8_SRGB, 2 RGBA16_FLOAT, 3 RGBA32_FLOAT), arg 1 = blending off (0)
+/// or alpha blending (1). The RGBA8 cases are the lane-parallel path, the others per lane.
+void BM_KernelColorOutput(benchmark::State& state) {
+  const Format formats[] = {Format::RGBA8_UNORM, Format::RGBA8_SRGB, Format::RGBA16_FLOAT, Format::RGBA32_FLOAT};
+  Image color(formats[state.range(0)], kTileSize, kTileSize);
+  color.clear({0.2f, 0.4f, 0.6f, 1.0f});
+  AttachmentSet attachments;
+  attachments.color[0] = &color;
+  attachments.colorCount = 1;
+  PipelineState pipelineState;
+  if (state.range(1)) pipelineState.colorBlend.attachments[0] = ColorBlendAttachment::alpha();
+  FragmentOutput<Lanes, 1> out;
+  const Lanes ramp([](auto i) { return static_cast<float>(i) / kLaneCount; });
+  out.color[0] = {ramp, Lanes(0.5f) - ramp * 0.25f, Lanes(0.75f), Lanes(0.25f) + ramp * 0.5f};
+  std::vector<QuadBatch> batches;
+  QuadBatch batch;
+  for (int y = 0; y < kTileSize; y += 2)
+    for (int x = 0; x < kTileSize; x += 2) {
+      batch.x[batch.count] = x, batch.y[batch.count] = y, batch.coverage[batch.count] = 15;
+      if (++batch.count == kQuadsPerBatch) batches.push_back(batch), batch.count = 0;
+    }
+  std::vector<LaneLayout> layouts;
+  for (const QuadBatch& b : batches) layouts.emplace_back(b);
+  const LaneMask live(true);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < batches.size(); ++i)
+      writeColorLanes(attachments, pipelineState, out, batches[i], layouts[i], live);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batches.size() * kLaneCount));
+  state.SetLabel("fragments");
+}
+BENCHMARK(BM_KernelColorOutput)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+
 }  // namespace

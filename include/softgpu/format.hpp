@@ -85,9 +85,19 @@ float halfToFloat(std::uint16_t bits);
 namespace detail {
 /// The linear value of each 8-bit sRGB code.
 extern const std::array<float, 256> kSrgbDecode;
-/// kSrgbEncodeThreshold[k] (k >= 1) is the smallest linear value that encodes to code k or
-/// more; entry 0 is 0. The encoded code of v is the number of entries k >= 1 with v >= it.
-extern const std::array<float, 256> kSrgbEncodeThreshold;
+/// kSrgbEncodeThreshold[k] (1 <= k <= 255) is the smallest linear value that encodes to
+/// code k or more; entry 0 is 0 and entry 256 is +infinity. The encoded code of v is the
+/// number of entries 1..255 with v >= them.
+extern const std::array<float, 257> kSrgbEncodeThreshold;
+/// The lane path's shortcut: linear values in [2^-13, 1) fall into buckets by their float
+/// bits >> kSrgbBucketShift (the exponent and 6 mantissa bits); kSrgbBucketCode[bucket -
+/// kSrgbFirstBucket] is the code of the bucket's lowest value, and no bucket holds more than
+/// kSrgbMaxThresholdsPerBucket thresholds, so that many comparisons finish the encoding.
+inline constexpr int kSrgbBucketShift = 17;
+inline constexpr std::uint32_t kSrgbFirstBucket = 0x39000000u >> kSrgbBucketShift;  // 2^-13
+inline constexpr int kSrgbBucketCount = static_cast<int>((0x3f800000u >> kSrgbBucketShift) - kSrgbFirstBucket);
+inline constexpr int kSrgbMaxThresholdsPerBucket = 2;
+extern const std::array<std::uint8_t, kSrgbBucketCount> kSrgbBucketCode;
 /// The 8-bit sRGB code of a linear value (the rule above; NaN and v <= 0 give 0).
 std::uint8_t linearToSrgb8(float v);
 }  // namespace detail

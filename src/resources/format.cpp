@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include "softgpu/error.hpp"
 
@@ -87,8 +89,9 @@ const std::array<float, 256> kSrgbDecode = [] {
   for (int i = 0; i < 256; ++i) t[i] = static_cast<float>(srgbToLinearExact(i / 255.0));
   return t;
 }();
-const std::array<float, 256> kSrgbEncodeThreshold = [] {
-  std::array<float, 256> t{};
+const std::array<float, 257> kSrgbEncodeThreshold = [] {
+  std::array<float, 257> t{};
+  t[256] = std::numeric_limits<float>::infinity();
   // Code k covers sRGB values from (k - 0.5) / 255: its range begins at that value's linear
   // value, rounded up so that "v >= threshold" is exactly "v's sRGB value >= (k - 0.5) / 255"
   // up to the precision of double.
@@ -99,6 +102,19 @@ const std::array<float, 256> kSrgbEncodeThreshold = [] {
     t[k] = f;
   }
   return t;
+}();
+
+const std::array<std::uint8_t, kSrgbBucketCount> kSrgbBucketCode = [] {
+  std::array<std::uint8_t, kSrgbBucketCount> codes{};
+  for (int b = 0; b < kSrgbBucketCount; ++b) {
+    const auto lowBits = static_cast<std::uint32_t>(kSrgbFirstBucket + b) << kSrgbBucketShift;
+    const float low = std::bit_cast<float>(lowBits);
+    const float high = std::bit_cast<float>(lowBits + (1u << kSrgbBucketShift) - 1u);
+    codes[b] = linearToSrgb8(low);
+    // The lane path compares against this many thresholds after the bucket's code.
+    if (linearToSrgb8(high) - codes[b] > kSrgbMaxThresholdsPerBucket) std::abort();
+  }
+  return codes;
 }();
 
 std::uint8_t linearToSrgb8(float v) {

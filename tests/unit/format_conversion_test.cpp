@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 
+#include "softgpu/detail/color_output.hpp"
 #include "softgpu/softgpu.hpp"
 #include "support/pipeline_test_util.hpp"
 
@@ -115,6 +116,27 @@ TEST(FormatConversion, SrgbEncodesToTheNearestCodeAndDecodesExactly) {
   encodeColor(Format::RGBA8_SRGB, {0.5f, 0.5f, 0.5f, 0.5f}, t);
   EXPECT_EQ(std::to_integer<int>(t[3]), 128);
   EXPECT_EQ(std::to_integer<int>(t[0]), static_cast<int>(std::lround(srgbEncode(0.5) * 255.0)));
+}
+
+TEST(FormatConversion, SrgbLaneEncodingMatchesTheScalarRuleOnEveryFloatUpToOne) {
+  // The RGBA8_SRGB fast path (bucket table + threshold comparisons) against encodeColor's
+  // rule: float bit patterns from 0 to 1 at a prime stride (every bucket, varied offsets),
+  // the floats on both sides of every code threshold, and specials.
+  std::vector<float> values;
+  for (std::uint32_t bits = 0; bits <= 0x3f800000u; bits += 1021) values.push_back(std::bit_cast<float>(bits));
+  for (int k = 1; k < 256; ++k) {
+    const float t = detail::kSrgbEncodeThreshold[k];
+    values.insert(values.end(), {std::nextafter(t, 0.0f), t, std::nextafter(t, 2.0f)});
+  }
+  for (float v : {-0.0f, -1.0f, 1.0f, 1.5f, 1e30f, std::numeric_limits<float>::infinity(), std::nanf(""),
+                  -std::numeric_limits<float>::infinity()})
+    values.push_back(v);
+  for (std::size_t i = 0; i < values.size(); i += kLaneCount) {
+    const Lanes v([&](auto lane) { return values[std::min(values.size() - 1, i + lane)]; });
+    const LaneInts codes = detail::srgbEncodeLanes(v);
+    for (int lane = 0; lane < kLaneCount; ++lane)
+      ASSERT_EQ(codes[lane], detail::linearToSrgb8(v[lane])) << v[lane];
+  }
 }
 
 /// binary16 rounding written from the format: the representable neighbours of v, nearest,

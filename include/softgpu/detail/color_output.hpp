@@ -30,14 +30,19 @@ inline Lanes fromUnorm8Lanes(const LaneInts& code) { return stdx::static_simd_ca
 inline Lanes srgbDecodeLanes(const LaneInts& code) {
   return Lanes([&](auto i) { return kSrgbDecode[static_cast<std::size_t>(code[i])]; });
 }
-/// Linear values to sRGB codes with encodeColor's rule: a branchless binary search of the
-/// code thresholds, eight table reads per lane (NaN and values <= 0 give 0).
+/// Linear values to sRGB codes with encodeColor's rule: the code of the value's bucket (by
+/// its float bits), then a comparison with each threshold the bucket may hold. Values below
+/// 2^-13 (and NaN) give 0, values from 1 up give 255.
 inline LaneInts srgbEncodeLanes(const Lanes& v) {
-  Lanes code(0.0f);
-  for (int step = 128; step > 0; step /= 2) {
-    const LaneInts probe = stdx::static_simd_cast<LaneInts>(code) + step;
-    const Lanes threshold([&](auto i) { return kSrgbEncodeThreshold[static_cast<std::size_t>(probe[i])]; });
-    stdx::where(v >= threshold, code) += static_cast<float>(step);
+  const Lanes lowest(std::bit_cast<float>(kSrgbFirstBucket << kSrgbBucketShift));
+  const Lanes belowOne(std::bit_cast<float>(0x3f7fffffu));
+  const Lanes clamped = min(select(v >= lowest, v, lowest), belowOne);
+  const LaneInts bucket = (std::bit_cast<LaneInts>(clamped) >> kSrgbBucketShift) - static_cast<int>(kSrgbFirstBucket);
+  Lanes code([&](auto i) { return static_cast<float>(kSrgbBucketCode[static_cast<std::size_t>(bucket[i])]); });
+  for (int step = 0; step < kSrgbMaxThresholdsPerBucket; ++step) {
+    const LaneInts next = stdx::static_simd_cast<LaneInts>(code) + 1;
+    const Lanes threshold([&](auto i) { return kSrgbEncodeThreshold[static_cast<std::size_t>(next[i])]; });
+    stdx::where(clamped >= threshold, code) += 1.0f;
   }
   return stdx::static_simd_cast<LaneInts>(code);
 }
