@@ -44,7 +44,29 @@ struct SingleSourceShader {
   }
 };
 
-/// One draw: rows [row, row + rowCount) of the target through `pipeline` with `shader`.
+/// Like UniformColorShader with a color per row of its draw: the draw's k-th row (its
+/// triangles 2k and 2k + 1, see drawRows) gets sources[k] and second source sources1[k].
+struct RowColorShader {
+  static constexpr int kMaxRows = 8;
+  template <class F> struct Varyings {};
+  static constexpr bool dualSourceBlend = true;
+  std::array<vec4, kMaxRows> sources{}, sources1{};
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = in.attribute(0);
+    return {};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    // Every lane of a batch belongs to one primitive, so the row is the same for all.
+    const vec4& s = sources[(in.primitiveId / 2) % kMaxRows];
+    const vec4& s1 = sources1[(in.primitiveId / 2) % kMaxRows];
+    out.color[0] = {F(s.x), F(s.y), F(s.z), F(s.w)};
+    out.color1 = {F(s1.x), F(s1.y), F(s1.z), F(s1.w)};
+  }
+};
+
+/// One draw: rows [row, row + rowCount) of the target through `pipeline` with `shader`, one
+/// rectangle (two triangles) per row, in row order.
 template <class S> struct RowDraw {
   const Pipeline<S>* pipeline = nullptr;
   S shader{};
@@ -63,9 +85,13 @@ inline std::vector<Vertex> rowRectangle(int y0, int y1, int width, int height) {
 template <class S> void drawRows(Device& device, const RenderTarget& target, std::span<const RowDraw<S>> draws) {
   const int width = target.color[0]->width(), height = target.color[0]->height();
   std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> firstVertex;
   for (const RowDraw<S>& d : draws) {
-    const std::vector<Vertex> rect = rowRectangle(d.row, d.row + d.rowCount, width, height);
-    vertices.insert(vertices.end(), rect.begin(), rect.end());
+    firstVertex.push_back(static_cast<std::uint32_t>(vertices.size()));
+    for (int row = d.row; row < d.row + d.rowCount; ++row) {
+      const std::vector<Vertex> rect = rowRectangle(row, row + 1, width, height);
+      vertices.insert(vertices.end(), rect.begin(), rect.end());
+    }
   }
   const Buffer buffer = Buffer::fromVector(vertices);
   CommandBuffer cb;
@@ -78,7 +104,7 @@ template <class S> void drawRows(Device& device, const RenderTarget& target, std
       bound = draws[i].pipeline;
     }
     cb.setUniforms(draws[i].shader);
-    cb.draw(6, 1, static_cast<std::uint32_t>(6 * i));
+    cb.draw(static_cast<std::uint32_t>(6 * draws[i].rowCount), 1, firstVertex[i]);
   }
   cb.endRendering();
   device.queue().submit(cb).wait();

@@ -120,25 +120,26 @@ Image gridTarget(Format format, int rows) {
 /// The destination as the format stores it (RGBA16F and RGB10A2 round dstOf).
 vec4 storedDst(Format format, int x) { return gridTarget(format, 1).readColor(x, 0); }
 
-/// Draws, for each state, one row per source; returns the image. Row of state i, source j:
-/// i * nSources + j.
+/// Draws, for each state, one row per source (one draw per state); returns the image. Row of
+/// state i, source j: i * nSources + j.
 Image blendGrid(Format format, const std::vector<ColorBlendAttachment>& states, std::span<const vec4> sources,
                 const vec4& constants = kConstants) {
   const int nSources = static_cast<int>(sources.size());
+  EXPECT_LE(nSources, RowColorShader::kMaxRows);
   Image image = gridTarget(format, static_cast<int>(states.size()) * nSources);
-  std::vector<Pipeline<Shader1>> pipelines;
+  std::vector<Pipeline<RowColorShader>> pipelines;
   pipelines.reserve(states.size());
   for (const ColorBlendAttachment& a : states)
-    pipelines.push_back(sharedDevice().createPipeline<Shader1>(blendState(a, constants)));
-  std::vector<RowDraw<Shader1>> draws;
+    pipelines.push_back(sharedDevice().createPipeline<RowColorShader>(blendState(a, constants)));
+  RowColorShader shader;
+  for (int j = 0; j < nSources; ++j) {
+    shader.sources[j] = sources[j];
+    shader.sources1[j] = kSources1[j % std::size(kSources1)];
+  }
+  std::vector<RowDraw<RowColorShader>> draws;
   for (std::size_t i = 0; i < states.size(); ++i)
-    for (int j = 0; j < nSources; ++j) {
-      Shader1 shader;
-      shader.colors[0] = sources[j];
-      shader.color1 = kSources1[j % std::size(kSources1)];
-      draws.push_back({&pipelines[i], shader, static_cast<int>(i) * nSources + j});
-    }
-  drawRows<Shader1>(sharedDevice(), image, draws);
+    draws.push_back({&pipelines[i], shader, static_cast<int>(i) * nSources, nSources});
+  drawRows<RowColorShader>(sharedDevice(), image, draws);
   return image;
 }
 
