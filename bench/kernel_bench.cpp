@@ -266,8 +266,9 @@ BENCHMARK(BM_KernelBinning);
 // --- coverage --------------------------------------------------------------------------
 
 /// The fragment kernel of the coverage benchmarks: counts quads, shades nothing.
-void countQuads(const RasterPrimitive&, const QuadBatch& batch, const AttachmentSet&, FragmentCounters& counters) {
+std::uint64_t countQuads(const RasterPrimitive&, const QuadBatch& batch, const AttachmentSet&, FragmentCounters& counters) {
   counters.fragmentsShaded += static_cast<std::uint64_t>(batch.count);
+  return 0;
 }
 
 /// Small (edges up to 12 pixels) triangles, each rasterized within its 64-pixel tile(s).
@@ -278,9 +279,10 @@ void BM_KernelCoverageSmall(benchmark::State& state) {
   setupAll(d, smallTriangles(4096, 12.0f, 5), prims, attributes);
   const AttachmentSet attachments;
   FragmentCounters counters;
+  TileState tile;  // no depth attachment: neither Hi-Z nor hidden surface removal
   for (auto _ : state) {
     for (const RasterPrimitive& p : prims) {
-      QuadEmitter emitter(p, attachments, counters);
+      QuadEmitter emitter(p, attachments, counters, tile, 0);
       for (int ty = p.minY / kTileSize; ty <= p.maxY / kTileSize; ++ty)
         for (int tx = p.minX / kTileSize; tx <= p.maxX / kTileSize; ++tx)
           rasterizeTriangle(p, Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
@@ -310,11 +312,12 @@ void BM_KernelCoverageLarge(benchmark::State& state) {
   }
   const AttachmentSet attachments;
   FragmentCounters counters;
+  TileState tile;
   std::uint64_t before = 0;
   for (auto _ : state) {
     for (int ty = 0; ty * kTileSize < kHeight; ++ty)
       for (int tx = 0; tx * kTileSize < kWidth; ++tx) {
-        QuadEmitter emitter(prims[0], attachments, counters);
+        QuadEmitter emitter(prims[0], attachments, counters, tile, 0);
         rasterizeTriangle(prims[0], Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
       }
     benchmark::DoNotOptimize(counters);

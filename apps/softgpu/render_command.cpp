@@ -215,6 +215,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   addParsedOption(
       cmd, "--threads", o.threads, [](std::string_view value) { return parseIntBetween(value, 0, kMaxThreads); },
       "N", "worker threads (default 0: one per core)");
+  addParsedOption(cmd, "--hidden-surface-removal", o.hiddenSurfaceRemoval, parseOnOff, "on|off",
+                  "shade only the fragments that stay visible in a tile (default on; the image is the same)");
   cmd.add_option("--depth-out", o.depthOut,
                  "with --shading depth: also write the window depth as W*H little-endian float32, row 0 = top")
       ->type_name("FILE");
@@ -244,7 +246,7 @@ int runRender(const RenderOptions& o) {
     warnIfIllConditioned(settings.camera, settings.width, settings.height);
   }
 
-  Device device{DeviceOptions{.threads = o.threads}};
+  Device device{DeviceOptions{.threads = o.threads, .hiddenSurfaceRemoval = o.hiddenSurfaceRemoval}};
   MeshRenderer renderer(device, mesh, settings);
   const FrameTimes times = renderTimedFrames(renderer, o.repeat);
 

@@ -24,6 +24,7 @@ struct RenderOptions {
   std::optional<vec3> eye, target, up;
   std::optional<float> fovYDegrees, zNear, zFar;
   int threads = 0;
+  bool hiddenSurfaceRemoval = true;
   int repeat = 0;
   bool stats = false;
 };

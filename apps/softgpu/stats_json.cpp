@@ -65,6 +65,7 @@ std::string formatStatsJson(const StatsReport& r) {
   field("primitives_rasterized", std::to_string(s.primitivesRasterized));
   field("fragments_shaded", std::to_string(s.fragmentsShaded));
   field("depth_test_passes", std::to_string(s.depthTestPasses));
+  field("hiz_rejected_blocks", std::to_string(s.hiZRejectedBlocks));
   return json + "}";
 }
 

@@ -15,6 +15,10 @@ struct DeviceOptions {
   /// Screen tile size in pixels (a power of two, 8 to 256); each tile is one unit of
   /// backend work with its own bin.
   int tileSize = 64;
+  /// Hidden surface removal: within a tile, opaque early-tested primitives are depth-tested
+  /// first and shaded only where they stay visible, as tile-based GPUs do. The image is the
+  /// same either way; fewer fragments are shaded (PipelineStatistics::fragmentsShaded).
+  bool hiddenSurfaceRemoval = true;
 };
 
 class Device {

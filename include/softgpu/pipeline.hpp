@@ -47,6 +47,8 @@ template <Shader S> class Pipeline : public PipelineBase {
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;
     data->kernels.fragment = &detail::shadeQuadBatch<S>;
+    if constexpr (detail::hasEarlyFragmentTests<S>()) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
+    data->kernels.overwrittenAttachments = detail::overwrittenAttachments(state, detail::shaderColorOutputs<S>());
     data->kernels.varyingFloats = kFloats;
     for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
     data->shader = std::make_shared<const S>(shader);

@@ -90,6 +90,9 @@ template <class S> constexpr bool shaderMayDiscard() {
   if constexpr (requires { S::mayDiscard; }) return S::mayDiscard;
   return false;
 }
+/// Whether depth (and stencil) tests may run before the shader: it neither writes depth nor
+/// discards, so a fragment's fate is known before it is shaded.
+template <class S> constexpr bool hasEarlyFragmentTests() { return !shaderWritesDepth<S>() && !shaderMayDiscard<S>(); }
 /// Number of floats in the shader's varyings (an empty struct has none).
 template <class S> constexpr int varyingFloatCount() {
   using V = typename S::template Varyings<float>;

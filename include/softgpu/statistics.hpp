@@ -17,6 +17,8 @@ struct PipelineStatistics {
                                                ///< triangle may become several)
   std::uint64_t fragmentsShaded = 0;           ///< fragment shader invocations (covered pixels shaded)
   std::uint64_t depthTestPasses = 0;           ///< fragments that passed the depth test (all, when it is off)
+  std::uint64_t hiZRejectedBlocks = 0;         ///< 8x8 pixel blocks of triangles that Hi-Z showed hidden,
+                                               ///< rejected before coverage and shading
 
   PipelineStatistics& operator+=(const PipelineStatistics& o) {
     verticesIn += o.verticesIn;
@@ -28,6 +30,7 @@ struct PipelineStatistics {
     primitivesRasterized += o.primitivesRasterized;
     fragmentsShaded += o.fragmentsShaded;
     depthTestPasses += o.depthTestPasses;
+    hiZRejectedBlocks += o.hiZRejectedBlocks;
     return *this;
   }
 };

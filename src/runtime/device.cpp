@@ -16,7 +16,7 @@ struct Device::Impl {
   Queue queue;
 
   explicit Impl(const DeviceOptions& o)
-      : options(o), executor(o.threads, o.tileSize), queue(executor) {}
+      : options(o), executor(o.threads, o.tileSize, o.hiddenSurfaceRemoval), queue(executor) {}
 };
 
 namespace {

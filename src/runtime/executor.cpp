@@ -47,9 +47,15 @@ void validateTarget(const RenderTarget& t, int& width, int& height) {
 
 }  // namespace
 
-Executor::Executor(int threads, int tileSize)
+Executor::Executor(int threads, int tileSize, bool hiddenSurfaceRemoval)
     : pool_(threads), tileSize_(tileSize) {
   countersByWorker_.resize(pool_.size());
+  tileStateByWorker_.resize(pool_.size());
+  for (TileState& state : tileStateByWorker_) {
+    state.hiddenSurfaceRemoval = hiddenSurfaceRemoval;
+    state.hiZ.reserve(tileSize);
+    state.visibility.reserve(tileSize);
+  }
 }
 
 namespace {
@@ -119,12 +125,13 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
   attachments.colorCount = pass.target.colorCount;
   attachments.depth = pass.target.depth;
   pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
-    renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker]);
+    renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker], tileStateByWorker_[worker]);
   });
   for (auto& counters : countersByWorker_) {
     for (std::size_t d = 0; d < counters.size(); ++d) {
       drawStatistics[d].fragmentsShaded += counters[d].fragmentsShaded;
       drawStatistics[d].depthTestPasses += counters[d].depthTestPasses;
+      drawStatistics[d].hiZRejectedBlocks += counters[d].hiZRejectedBlocks;
       counters[d] = {};
     }
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frame_arena.hpp"
+#include "pipeline/raster/quad_emitter.hpp"
 #include "pipeline/raster/tile_bins.hpp"
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
@@ -16,7 +17,7 @@ namespace softgpu::detail {
 
 class Executor {
  public:
-  Executor(int threads, int tileSize);
+  Executor(int threads, int tileSize, bool hiddenSurfaceRemoval);
   /// Executes the commands; drawStatistics gets one entry per draw.
   void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics, StageTimings& timings);
   int threadCount() const { return pool_.size(); }
@@ -29,6 +30,7 @@ class Executor {
   FrameArena arena_;  ///< per-pass data of the submitting thread (draw contexts, shaded vertices)
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
+  std::vector<TileState> tileStateByWorker_;
 };
 
 }  // namespace softgpu::detail

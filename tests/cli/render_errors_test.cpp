@@ -77,6 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"shading_named", render({"--shading", "foo"}), "--shading", kUsageError},
         ErrorCase{"cull_unknown", render({"--cull", "sideways"}), "--cull", kUsageError},
         ErrorCase{"depth_test_unknown", render({"--depth-test", "maybe"}), "--depth-test", kUsageError},
+        ErrorCase{"hsr_unknown", render({"--hidden-surface-removal", "1"}), "--hidden-surface-removal", kUsageError},
         ErrorCase{"repeat_negative", render({"--repeat", "-1"}), "--repeat", kUsageError},
         ErrorCase{"repeat_not_a_number", render({"--repeat", "many"}), "--repeat", kUsageError},
         ErrorCase{"threads_negative", render({"--threads", "-2"}), "--threads", kUsageError},

@@ -219,6 +219,17 @@ TEST_F(CliTest, ThreadCountDoesNotChangeTheImage) {
   EXPECT_EQ(readFile(dir / "one.png"), readFile(dir / "two.png"));
 }
 
+TEST_F(CliTest, HiddenSurfaceRemovalDoesNotChangeTheImage) {
+  for (const char* shading : {"phong", "id", "depth"}) {
+    const RunResult on = run({"render", "--size", "200x120", "--shading", shading, "-o", "on.png"});
+    const RunResult off = run({"render", "--size", "200x120", "--shading", shading, "--hidden-surface-removal", "off",
+                               "-o", "off.png"});
+    ASSERT_EQ(on.exitCode, 0) << on.err;
+    ASSERT_EQ(off.exitCode, 0) << off.err;
+    EXPECT_EQ(readFile(dir / "on.png"), readFile(dir / "off.png")) << shading;
+  }
+}
+
 TEST_F(CliTest, HelpAndVersion) {
   const RunResult help = run({"--help"});
   EXPECT_EQ(help.exitCode, 0);

@@ -98,7 +98,10 @@ TEST_F(CliTest, StatsPrintOneJsonLineWithTimesSizeAndPipelineStatistics) {
   EXPECT_GT(number("primitives_rasterized"), 0);
   EXPECT_GT(number("fragments_shaded"), 0);
   EXPECT_GT(number("depth_test_passes"), 0);
-  EXPECT_EQ(json->size(), 20u) << line;
+  EXPECT_GE(number("hiz_rejected_blocks"), 0);
+  // Hidden surface removal shades at most what passed the depth test.
+  EXPECT_LE(number("fragments_shaded"), number("depth_test_passes"));
+  EXPECT_EQ(json->size(), 21u) << line;
 }
 
 TEST_F(CliTest, StatsWithoutRepeatTimeTheOneFrame) {

@@ -415,7 +415,7 @@ TEST(PipelineApi, ThreadsAndTileSizesGiveBitIdenticalImagesAndStatistics) {
     const Rendered want = renderScene(reference, scene, w, h, depthTest);
     ASSERT_EQ(want.stats.size(), 3u);
     EXPECT_GT(want.stats[0].primitivesIn, 2048u) << "the scene must span several frontend chunks";
-    EXPECT_GT(want.stats[0].fragmentsShaded, 50000u);
+    EXPECT_GT(want.stats[0].depthTestPasses, 50000u);
     EXPECT_GT(want.stats[0].primitivesClipped, 0u);
     EXPECT_GT(want.stats[0].primitivesCulled, 0u);
     for (int threads : {1, 2, 3, 8})

@@ -309,7 +309,9 @@ TEST(PipelineDepth, EarlyDepthRejectsHiddenFragmentsBeforeShading) {
   // The near rectangle A at 0.25 and the far one B at 0.75, drawn in both orders with Less.
   const std::uint64_t aArea = (kAx1 - kAx0) * (kAy1 - kAy0), bArea = (kBx1 - kBx0) * (kBy1 - kBy0);
   const std::uint64_t overlap = (kAx1 - kBx0) * (kAy1 - kBy0);
-  Device& device = sharedDevice();
+  // Without hidden surface removal, which would shade only A in both orders
+  // (tests/unit/pipeline_hidden_surface_test.cpp).
+  Device device(DeviceOptions{.threads = 2, .hiddenSurfaceRemoval = false});
   const PipelineState s = depthState(true, true, CompareOp::Less);
   const Buffer near = Buffer::fromVector(rect(kAx0, kAy0, kAx1, kAy1, 0.25));
   const Buffer far = Buffer::fromVector(rect(kBx0, kBy0, kBx1, kBy1, 0.75));

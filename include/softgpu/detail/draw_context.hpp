@@ -37,16 +37,28 @@ void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint3
 /// varyings to out + i * stride.
 using VertexKernel = void (*)(const void* shader, const VertexFetch& fetch, const std::uint32_t* vertexIndices,
                               std::size_t count, std::uint32_t instanceIndex, float* out, std::size_t stride);
-/// Interpolates, shades, depth-tests and writes one batch of quads.
-using FragmentKernel = void (*)(const RasterPrimitive& primitive, const QuadBatch& batch,
+/// Interpolates, shades, depth-tests and writes one batch of quads; returns the lanes
+/// written (bit i = lane i).
+using FragmentKernel = std::uint64_t (*)(const RasterPrimitive& primitive, const QuadBatch& batch,
                                 const AttachmentSet& attachments, FragmentCounters& counters);
 
 struct PipelineKernels {
   VertexKernel vertex = nullptr;
   FragmentKernel fragment = nullptr;
+  /// Shades fragments a visibility pass found visible (no depth test); null when the shader
+  /// has late fragment tests, so hidden surface removal cannot apply to it.
+  FragmentKernel fragmentVisible = nullptr;
+  /// How many attachments, from attachment 0, each fragment overwrites whole (written by
+  /// the shader with a full write mask): hidden surface removal needs all of the target's.
+  int overwrittenAttachments = 0;
   int varyingFloats = 0;
   std::array<Interpolation, kMaxVaryingFloats> interpolation{};
 };
+
+/// How many attachments, from attachment 0, a fragment of a pipeline overwrites whole: the
+/// shader writes them (`colorOutputs`) and the write mask keeps every component, so what the
+/// attachment held before does not matter. Implemented in src/pipeline/fragment_overwrite.cpp.
+int overwrittenAttachments(const PipelineState& state, int colorOutputs);
 
 struct DrawContext {
   const PipelineState* state = nullptr;

@@ -30,6 +30,7 @@ struct AttachmentSet {
 struct FragmentCounters {
   std::uint64_t fragmentsShaded = 0;
   std::uint64_t depthTestPasses = 0;
+  std::uint64_t hiZRejectedBlocks = 0;
 };
 
 }  // namespace softgpu::detail

@@ -19,14 +19,49 @@ inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& d
   return p.a * dx + p.b * dy + p.c;
 }
 
+/// The lanes' pixel centers relative to the primitive's reference point, and their window
+/// depth from the depth plane, clamped to the viewport's range. The visibility pass of hidden
+/// surface removal computes depth with this same function, so both paths test equal values.
+struct LaneGeometry {
+  Lanes px, py, dx, dy, depth;
+
+  LaneGeometry(const RasterPrimitive& prim, const LaneLayout& layout) {
+    const LaneInts xi(layout.x.data(), stdx::vector_aligned), yi(layout.y.data(), stdx::vector_aligned);
+    px = stdx::static_simd_cast<Lanes>(xi) + 0.5f;
+    py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
+    dx = px - prim.refX;
+    dy = py - prim.refY;
+    depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+  }
+};
+
+/// The lanes of an early-tested primitive's batch that pass the depth test (which also
+/// writes their depth): the visibility pass of hidden surface removal, which shades later
+/// only what stays visible.
+inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
+                               FragmentCounters& counters) {
+  const LaneLayout layout(batch);
+  LaneMask live;
+  live.copy_from(layout.covered.data(), stdx::element_aligned);
+  const LaneGeometry lanes(prim, layout);
+  live = depthTestLanes(prim.draw->state->depth, attachments.depth, batch, layout, lanes.depth, live);
+  counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
+  return live;
+}
+
 // flatten: the shader and the lane math (std::experimental::simd's helpers, normalize, ...)
 // are inlined into the kernel; without it g++ leaves some as calls passing whole vectors.
-template <class S>
-[[gnu::flatten]] void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
-                    FragmentCounters& counters) {
+// Returns the lanes whose fragments were written (bit i = lane i).
+//
+// kDepthResolved: the batch holds only fragments that the visibility pass (testVisibility)
+// found visible, whose depth test and write are done: shade and write color only.
+template <class S, bool kDepthResolved = false>
+[[gnu::flatten]] std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
+                                             const AttachmentSet& attachments, FragmentCounters& counters) {
   using VaryingsF = typename S::template Varyings<Lanes>;
   constexpr int kFloats = varyingFloatCount<S>();
-  constexpr bool kEarlyDepth = !shaderWritesDepth<S>() && !shaderMayDiscard<S>();
+  constexpr bool kEarlyDepth = hasEarlyFragmentTests<S>();
+  static_assert(!kDepthResolved || kEarlyDepth, "only early-tested shaders are shaded after a visibility pass");
   const DrawContext& draw = *prim.draw;
   const S& shader = *static_cast<const S*>(draw.shader);
   const PipelineState& state = *draw.state;
@@ -34,15 +69,13 @@ template <class S>
   const LaneLayout layout(batch);
   LaneMask live;
   live.copy_from(layout.covered.data(), stdx::element_aligned);
-  const LaneInts xi(layout.x.data(), stdx::vector_aligned), yi(layout.y.data(), stdx::vector_aligned);
-  const Lanes px = stdx::static_simd_cast<Lanes>(xi) + 0.5f;
-  const Lanes py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
-  const Lanes dx = px - prim.refX, dy = py - prim.refY;
-  const Lanes depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+  const LaneGeometry geometry(prim, layout);
+  const Lanes &px = geometry.px, &py = geometry.py, &dx = geometry.dx, &dy = geometry.dy;
+  const Lanes& depth = geometry.depth;
 
-  if constexpr (kEarlyDepth) {
+  if constexpr (kEarlyDepth && !kDepthResolved) {
     live = depthTestLanes(state.depth, attachments.depth, batch, layout, depth, live);
-    if (none(live)) return;
+    if (none(live)) return 0;
   }
 
   FragmentInput<Lanes, VaryingsF> in{};
@@ -86,9 +119,10 @@ template <class S>
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
     live = depthTestLanes(state.depth, attachments.depth, batch, layout, finalDepth, live);
   }
-  counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
-  if (none(live)) return;
+  if constexpr (!kDepthResolved) counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
+  if (none(live)) return 0;
   writeColorLanes(attachments, state, out.color, batch, layout, live);
+  return laneBits(live);
 }
 
 }  // namespace softgpu::detail

@@ -1,11 +1,16 @@
 // Turns coverage masks of 8x8 pixel blocks into batches of 2x2 quads for the fragment
-// kernel, so triangles, lines and points share one path into shading.
+// stage, so triangles, lines and points share one path into shading. A batch goes to the
+// draw's fragment kernel, or, for a primitive that hidden surface removal defers, only
+// through the depth test into the tile's visibility buffer.
 #pragma once
 
 #include <bit>
 #include <cstdint>
 
+#include "hierarchical_depth.hpp"
 #include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/fragment_kernel.hpp"
+#include "visibility_buffer.hpp"
 
 namespace softgpu::detail {
 
@@ -13,17 +18,38 @@ namespace softgpu::detail {
 using BlockMask = std::uint64_t;
 inline constexpr int kBlockSize = 8;
 
+/// What the tile backend keeps for a tile across its primitives.
+struct TileState {
+  HierarchicalDepth hiZ;
+  VisibilityBuffer visibility;
+  bool hiddenSurfaceRemoval = true;
+};
+
 class QuadEmitter {
  public:
-  QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters)
-      : primitive_(primitive), attachments_(attachments), counters_(counters),
-        kernel_(primitive.draw->kernels->fragment) {}
+  /// `owner`: the primitive's id in the tile's visibility buffer when it is deferred, else 0.
+  QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters,
+              TileState& tile, std::uint32_t owner)
+      : primitive_(primitive), attachments_(attachments), counters_(counters), tile_(tile), owner_(owner),
+        kernel_(primitive.draw->kernels->fragment),
+        testsHiZ_(tile.hiZ.appliesTo(primitive)),
+        writesDepth_(tile.hiZ.enabled() && primitive.draw->state->depth.testEnable &&
+                     primitive.draw->state->depth.writeEnable),
+        releases_(owner == 0 && !tile.visibility.empty()) {}
   ~QuadEmitter() { flush(); }
   QuadEmitter(const QuadEmitter&) = delete;
   QuadEmitter& operator=(const QuadEmitter&) = delete;
 
+  /// Whether Hi-Z shows that no fragment of the primitive in the block at (x, y) is visible.
+  bool occluded(std::int32_t x, std::int32_t y) {
+    if (!testsHiZ_ || !tile_.hiZ.rejects(primitive_, x, y)) return false;
+    ++counters_.hiZRejectedBlocks;
+    return true;
+  }
+
   /// Queues every non-empty quad of the block whose top-left pixel is (x, y).
   void emitBlock(std::int32_t x, std::int32_t y, BlockMask mask) {
+    if (writesDepth_) tile_.hiZ.invalidate(x, y);
     while (mask) {
       const int bit = std::countr_zero(mask);
       const int qx = (bit & 7) >> 1, qy = bit >> 4;  // the quad of this pixel
@@ -39,7 +65,12 @@ class QuadEmitter {
 
   void flush() {
     if (batch_.count == 0) return;
-    kernel_(primitive_, batch_, attachments_, counters_);
+    if (owner_ != 0) {
+      tile_.visibility.record(batch_, laneBits(testVisibility(primitive_, batch_, attachments_, counters_)), owner_);
+    } else {
+      const std::uint64_t written = kernel_(primitive_, batch_, attachments_, counters_);
+      if (releases_) tile_.visibility.release(batch_, written);
+    }
     batch_.count = 0;
   }
 
@@ -47,7 +78,10 @@ class QuadEmitter {
   const RasterPrimitive& primitive_;
   const AttachmentSet& attachments_;
   FragmentCounters& counters_;
+  TileState& tile_;
+  std::uint32_t owner_;
   FragmentKernel kernel_;
+  bool testsHiZ_, writesDepth_, releases_;
   QuadBatch batch_;
 };
 

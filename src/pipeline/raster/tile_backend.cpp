@@ -23,20 +23,31 @@ void clearRect(Image& image, const Rect& r, const vec4& value) {
 }  // namespace
 
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
-                std::span<FragmentCounters> countersByDraw) {
+                std::span<FragmentCounters> countersByDraw, TileState& state) {
   const Rect rect = bins.tileRect(tile);
   for (int a = 0; a < attachments.colorCount; ++a)
     if (clear.color[a] && attachments.color[a]) clearRect(*attachments.color[a], rect, *clear.color[a]);
   if (clear.depth && attachments.depth) clearRect(*attachments.depth, rect, {*clear.depth, 0.0f, 0.0f, 1.0f});
+  state.hiZ.begin(rect, attachments.depth);
+  state.visibility.begin(rect);
 
   bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
-    QuadEmitter emitter(prim, attachments, countersByDraw[prim.draw->drawIndex]);
+    FragmentCounters& counters = countersByDraw[prim.draw->drawIndex];
+    std::uint32_t owner = 0;
+    if (state.hiddenSurfaceRemoval && VisibilityBuffer::defers(prim, attachments)) {
+      owner = state.visibility.add(prim, attachments, countersByDraw);
+    } else if (!VisibilityBuffer::overwrites(prim, attachments)) {
+      // It reads what earlier fragments left (blending, write masks): they must be shaded first.
+      state.visibility.resolve(attachments, countersByDraw);
+    }
+    QuadEmitter emitter(prim, attachments, counters, state, owner);
     switch (prim.kind) {
       case PrimitiveKind::Triangle: rasterizeTriangle(prim, rect, emitter); break;
       case PrimitiveKind::Line: rasterizeLine(prim, rect, emitter); break;
       case PrimitiveKind::Point: rasterizePoint(prim, rect, emitter); break;
     }
   });
+  state.visibility.resolve(attachments, countersByDraw);
 }
 
 }  // namespace softgpu::detail

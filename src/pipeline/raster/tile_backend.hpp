@@ -7,12 +7,14 @@
 
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/detail/fragment_batch.hpp"
+#include "quad_emitter.hpp"
 #include "tile_bins.hpp"
 
 namespace softgpu::detail {
 
-/// `countersByDraw` is indexed by DrawContext::drawIndex.
+/// `countersByDraw` is indexed by DrawContext::drawIndex; `state` is the worker's, reused
+/// from tile to tile.
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
-                std::span<FragmentCounters> countersByDraw);
+                std::span<FragmentCounters> countersByDraw, TileState& state);
 
 }  // namespace softgpu::detail

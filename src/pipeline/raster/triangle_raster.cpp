@@ -104,7 +104,7 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
         crosses[e] = lo < 0;
         if (lo < 0) inside = false;
       }
-      if (rejected) continue;
+      if (rejected || emitter.occluded(bx, by)) continue;
       const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
       if (inside) {
         emitter.emitBlock(bx, by, bounds);

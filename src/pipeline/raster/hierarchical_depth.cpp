@@ -1,0 +1,96 @@
+// Hi-Z (see hierarchical_depth.hpp). Block ranges are measured lazily: a block written since
+// its last measurement is measured again only when a triangle asks about it.
+#include "hierarchical_depth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "quad_emitter.hpp"
+#include "softgpu/detail/draw_context.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+/// The triangle's window depth over a block, as the fragment kernel evaluates it
+/// (LaneGeometry), widened by a margin that covers the kernel's float rounding, so that a
+/// rejection never depends on it.
+struct DepthBounds {
+  double lo, hi;
+};
+
+DepthBounds blockDepthBounds(const RasterPrimitive& t, std::int32_t x, std::int32_t y) {
+  const double x0 = x + 0.5 - t.refX, x1 = x0 + (kBlockSize - 1);
+  const double y0 = y + 0.5 - t.refY, y1 = y0 + (kBlockSize - 1);
+  const double a = t.depth.a, b = t.depth.b, c = t.depth.c;
+  // A plane's extremes over a rectangle lie at its corners.
+  const double ax0 = a * x0, ax1 = a * x1, by0 = b * y0, by1 = b * y1;
+  double lo = std::min(ax0, ax1) + std::min(by0, by1) + c;
+  double hi = std::max(ax0, ax1) + std::max(by0, by1) + c;
+  // Each float operation of the kernel errs by half an ulp of its result; 2^-20 of the
+  // terms' magnitudes bounds the sum of those errors with room to spare.
+  const double margin = (std::max(std::abs(ax0), std::abs(ax1)) + std::max(std::abs(by0), std::abs(by1)) + std::abs(c)) *
+                        std::ldexp(1.0, -20);
+  lo = std::clamp(lo - margin, double(t.minDepth), double(t.maxDepth));
+  hi = std::clamp(hi + margin, double(t.minDepth), double(t.maxDepth));
+  return {lo, hi};
+}
+
+}  // namespace
+
+void HierarchicalDepth::begin(const Rect& tile, const Image* depth) {
+  tile_ = tile;
+  depth_ = depth != nullptr && depth->format() == Format::D32_FLOAT ? depth : nullptr;
+  if (!depth_) return;
+  blocksX_ = (tile.width + kBlockSize - 1) / kBlockSize;
+  const int blocksY = (tile.height + kBlockSize - 1) / kBlockSize;
+  blocks_.assign(static_cast<std::size_t>(blocksX_) * blocksY, Range{});
+}
+
+bool HierarchicalDepth::appliesTo(const RasterPrimitive& t) const {
+  if (!depth_ || t.kind != PrimitiveKind::Triangle) return false;
+  const DrawContext& draw = *t.draw;
+  // Late-tested shaders may write depth, so their fragments' depth is not the plane's.
+  if (draw.kernels->fragmentVisible == nullptr || !draw.state->depth.testEnable) return false;
+  switch (draw.state->depth.compareOp) {
+    case CompareOp::Less: case CompareOp::LessOrEqual: case CompareOp::Greater: case CompareOp::GreaterOrEqual: break;
+    default: return false;
+  }
+  const std::int64_t area = std::int64_t(t.maxX - t.minX + 1) * (t.maxY - t.minY + 1);
+  return area >= kBlockSize * kBlockSize;
+}
+
+void HierarchicalDepth::measure(Range& range, std::int32_t x, std::int32_t y) const {
+  const int columns = std::min(kBlockSize, tile_.x + tile_.width - x);
+  const int rows = std::min(kBlockSize, tile_.y + tile_.height - y);
+  float nearest = INFINITY, farthest = -INFINITY;
+  bool nan = false;
+  for (int r = 0; r < rows; ++r) {
+    float row[kBlockSize];
+    std::memcpy(row, depth_->texel(x, y + r), sizeof(float) * columns);
+    for (int c = 0; c < columns; ++c) {
+      nan |= std::isnan(row[c]);
+      nearest = std::min(nearest, row[c]);
+      farthest = std::max(farthest, row[c]);
+    }
+  }
+  // A NaN compares false with everything, so no range describes it: never reject.
+  if (nan) nearest = -INFINITY, farthest = INFINITY;
+  range = {nearest, farthest, true};
+}
+
+bool HierarchicalDepth::rejects(const RasterPrimitive& t, std::int32_t x, std::int32_t y) {
+  Range& range = blocks_[blockIndex(x, y)];
+  if (!range.known) measure(range, x, y);
+  const DepthBounds d = blockDepthBounds(t, x, y);
+  switch (t.draw->state->depth.compareOp) {
+    case CompareOp::Less: return d.lo >= range.farthest;
+    case CompareOp::LessOrEqual: return d.lo > range.farthest;
+    case CompareOp::Greater: return d.hi <= range.nearest;
+    case CompareOp::GreaterOrEqual: return d.hi < range.nearest;
+    default: return false;
+  }
+}
+
+}  // namespace softgpu::detail
