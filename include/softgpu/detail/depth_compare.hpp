@@ -7,7 +7,7 @@
 
 namespace softgpu::detail {
 
-template <class F> Mask<F> compareDepth(CompareOp op, const F& fragment, const F& stored) {
+template <class F> [[gnu::always_inline]] inline Mask<F> compareDepth(CompareOp op, const F& fragment, const F& stored) {
   switch (op) {
     case CompareOp::Never: return Mask<F>(false);
     case CompareOp::Less: return fragment < stored;

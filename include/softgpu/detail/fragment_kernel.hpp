@@ -38,7 +38,7 @@ struct LaneGeometry {
 /// The lanes of an early-tested primitive's batch that pass the depth test (which also
 /// writes their depth): the visibility pass of hidden surface removal, which shades later
 /// only what stays visible.
-inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
+[[gnu::flatten]] inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                                FragmentCounters& counters) {
   const LaneLayout layout(batch);
   LaneMask live;

@@ -64,20 +64,25 @@ bool HierarchicalDepth::appliesTo(const RasterPrimitive& t) const {
 void HierarchicalDepth::measure(Range& range, std::int32_t x, std::int32_t y) const {
   const int columns = std::min(kBlockSize, tile_.x + tile_.width - x);
   const int rows = std::min(kBlockSize, tile_.y + tile_.height - y);
-  float nearest = INFINITY, farthest = -INFINITY;
-  bool nan = false;
-  for (int r = 0; r < rows; ++r) {
-    float row[kBlockSize];
-    std::memcpy(row, depth_->texel(x, y + r), sizeof(float) * columns);
-    for (int c = 0; c < columns; ++c) {
-      nan |= std::isnan(row[c]);
-      nearest = std::min(nearest, row[c]);
-      farthest = std::max(farthest, row[c]);
-    }
+  // The block's texels in lanes; pixels outside the tile repeat the first one.
+  alignas(64) float texels[kBlockSize * kBlockSize];
+  const float first = *reinterpret_cast<const float*>(depth_->texel(x, y));
+  if (columns < kBlockSize || rows < kBlockSize) std::fill_n(texels, kBlockSize * kBlockSize, first);
+  for (int r = 0; r < rows; ++r) std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * columns);
+  Lanes nearest(texels, stdx::vector_aligned), farthest = nearest;
+  auto nan = nearest != nearest;
+  for (int i = kLaneCount; i < kBlockSize * kBlockSize; i += kLaneCount) {
+    const Lanes v(texels + i, stdx::vector_aligned);
+    nan = nan || v != v;
+    nearest = min(nearest, v);
+    farthest = max(farthest, v);
   }
   // A NaN compares false with everything, so no range describes it: never reject.
-  if (nan) nearest = -INFINITY, farthest = INFINITY;
-  range = {nearest, farthest, true};
+  if (any(nan)) {
+    range = {-INFINITY, INFINITY, true};
+    return;
+  }
+  range = {stdx::hmin(nearest), stdx::hmax(farthest), true};
 }
 
 bool HierarchicalDepth::rejects(const RasterPrimitive& t, std::int32_t x, std::int32_t y) {

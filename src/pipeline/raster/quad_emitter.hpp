@@ -31,6 +31,9 @@ class QuadEmitter {
   QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters,
               TileState& tile, std::uint32_t owner)
       : primitive_(primitive), attachments_(attachments), counters_(counters), tile_(tile), owner_(owner),
+        depth32_(attachments.depth && attachments.depth->format() == Format::D32_FLOAT ? attachments.depth : nullptr),
+        tileRight_(tile.visibility.tile().x + tile.visibility.tile().width),
+        tileBottom_(tile.visibility.tile().y + tile.visibility.tile().height),
         kernel_(primitive.draw->kernels->fragment),
         testsHiZ_(tile.hiZ.appliesTo(primitive)),
         writesDepth_(tile.hiZ.enabled() && primitive.draw->state->depth.testEnable &&
@@ -50,6 +53,10 @@ class QuadEmitter {
   /// Queues every non-empty quad of the block whose top-left pixel is (x, y).
   void emitBlock(std::int32_t x, std::int32_t y, BlockMask mask) {
     if (writesDepth_) tile_.hiZ.invalidate(x, y);
+    if (owner_ != 0 && depth32_ != nullptr && x + kBlockSize <= tileRight_ && y + kBlockSize <= tileBottom_) {
+      tile_.visibility.recordBlock(primitive_, x, y, mask, *depth32_, owner_, counters_);
+      return;
+    }
     while (mask) {
       const int bit = std::countr_zero(mask);
       const int qx = (bit & 7) >> 1, qy = bit >> 4;  // the quad of this pixel
@@ -80,6 +87,8 @@ class QuadEmitter {
   FragmentCounters& counters_;
   TileState& tile_;
   std::uint32_t owner_;
+  Image* depth32_;  ///< the depth attachment when it is D32F: deferred blocks inside the tile test it row by row
+  std::int32_t tileRight_, tileBottom_;
   FragmentKernel kernel_;
   bool testsHiZ_, writesDepth_, releases_;
   QuadBatch batch_;

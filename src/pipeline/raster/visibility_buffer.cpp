@@ -3,10 +3,66 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
+#include <immintrin.h>
+
+#include "softgpu/detail/fragment_kernel.hpp"
 
 namespace softgpu::detail {
 
 namespace {
+
+// A vector of lanes holds kLaneCount / 8 rows of a block: two with AVX-512, one with AVX2.
+// The rows go straight into the register halves: through a buffer in memory, two row stores
+// followed by one wide load would stall store forwarding.
+constexpr int kRowsPerVector = kLaneCount / 8;
+static_assert(kRowsPerVector == 1 || kRowsPerVector == 2);
+
+Lanes loadRows(const float* row0, const float* row1) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  if constexpr (kRowsPerVector == 2)
+    return Lanes(_mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(row0)), _mm256_loadu_ps(row1), 1));
+#endif
+  static_cast<void>(row1);
+  return Lanes(row0, stdx::element_aligned);
+}
+
+void storeRows(const Lanes& v, float* row0, float* row1) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  if constexpr (kRowsPerVector == 2) {
+    const __m512 x = static_cast<__m512>(v);
+    _mm256_storeu_ps(row0, _mm512_castps512_ps256(x));
+    _mm256_storeu_ps(row1, _mm512_extractf32x8_ps(x, 1));
+    return;
+  }
+#endif
+  static_cast<void>(row1);
+  v.copy_to(row0, stdx::element_aligned);
+}
+
+LaneInts loadRows(const std::int32_t* row0, const std::int32_t* row1) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  if constexpr (kRowsPerVector == 2)
+    return LaneInts(_mm512_inserti32x8(_mm512_castsi256_si512(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(row0))),
+                                       _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row1)), 1));
+#endif
+  static_cast<void>(row1);
+  return LaneInts(row0, stdx::element_aligned);
+}
+
+void storeRows(const LaneInts& v, std::int32_t* row0, std::int32_t* row1) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  if constexpr (kRowsPerVector == 2) {
+    const __m512i x = static_cast<__m512i>(v);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(row0), _mm512_castsi512_si256(x));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(row1), _mm512_extracti32x8_epi32(x, 1));
+    return;
+  }
+#endif
+  static_cast<void>(row1);
+  v.copy_to(row0, stdx::element_aligned);
+}
+
 /// Deferring costs a second pass over the primitive's pixels; below this many pixels of
 /// bounds, its fragments are cheaper shaded at once (they still hide deferred ones).
 constexpr std::int64_t kMinDeferredArea = 32;
@@ -45,23 +101,68 @@ std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const Atta
                                     std::span<FragmentCounters> countersByDraw) {
   if (run_.size() == kMaxRun) resolve(attachments, countersByDraw);
   run_.push_back(&primitive);
+  // The run's pixels lie within its primitives' bounds: the resolve scans only those.
+  const std::int32_t x0 = std::max(primitive.minX, tile_.x), x1 = std::min(primitive.maxX, tile_.x + tile_.width - 1);
+  const std::int32_t y0 = std::max(primitive.minY, tile_.y), y1 = std::min(primitive.maxY, tile_.y + tile_.height - 1);
+  if (x0 > x1 || y0 > y1) return static_cast<std::uint32_t>(run_.size());
+  if (maxX_ < minX_) {
+    minX_ = x0, maxX_ = x1, minY_ = y0, maxY_ = y1;
+  } else {
+    minX_ = std::min(minX_, x0), maxX_ = std::max(maxX_, x1);
+    minY_ = std::min(minY_, y0), maxY_ = std::max(maxY_, y1);
+  }
   return static_cast<std::uint32_t>(run_.size());
 }
 
 void VisibilityBuffer::record(const QuadBatch& batch, std::uint64_t lanes, std::uint32_t owner) {
-  while (lanes) {
-    const int lane = std::countr_zero(lanes);
-    lanes &= lanes - 1;
-    const std::int32_t x = batch.x[lane / 4] + (lane & 1), y = batch.y[lane / 4] + ((lane >> 1) & 1);
-    ownerAt(x, y) = owner;
-    if (owner == 0) continue;
-    if (maxX_ < minX_) {
-      minX_ = maxX_ = x;
-      minY_ = maxY_ = y;
-    } else {
-      minX_ = std::min(minX_, x), maxX_ = std::max(maxX_, x);
-      minY_ = std::min(minY_, y), maxY_ = std::max(maxY_, y);
+  for (int q = 0; q < batch.count; ++q) {
+    const unsigned quad = (lanes >> (4 * q)) & 15u;
+    if (quad == 0) continue;
+    std::uint32_t* top = &ownerAt(batch.x[q], batch.y[q]);
+    if (quad == 15u) {
+      top[0] = top[1] = top[stride_] = top[stride_ + 1] = owner;
+      continue;
     }
+    for (int corner = 0; corner < 4; ++corner)
+      if (quad & (1u << corner)) top[(corner >> 1) * stride_ + (corner & 1)] = owner;
+  }
+}
+
+void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, std::int32_t y, std::uint64_t mask,
+                                   Image& depth, std::uint32_t owner, FragmentCounters& counters) {
+  constexpr int kBlock = 8, kRows = kRowsPerVector;
+  static const LaneInts kColumn([](int lane) { return lane % kBlock; });
+  static const LaneInts kRow([](int lane) { return lane / kBlock; });
+  static const LaneInts kBit([](int lane) { return 1 << lane; });
+  const DepthState& test = prim.draw->state->depth;
+  // The same arithmetic as LaneGeometry, so each pixel gets the depth the kernel would give it.
+  const Lanes px = stdx::static_simd_cast<Lanes>(LaneInts(x) + kColumn) + 0.5f;
+  const Lanes dx = px - prim.refX;
+  for (int v = 0; v < kBlock / kRows; ++v) {
+    const std::int32_t row = y + v * kRows;
+    const int bits = static_cast<int>((mask >> (v * kLaneCount)) & ((std::uint64_t{1} << kLaneCount) - 1));
+    if (bits == 0) continue;
+    LaneMask pass = stdx::static_simd_cast<Lanes>(LaneInts(bits) & kBit) != 0.0f;
+    if (test.testEnable) {
+      const Lanes py = stdx::static_simd_cast<Lanes>(LaneInts(row) + kRow) + 0.5f;
+      const Lanes dy = py - prim.refY;
+      const Lanes z = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+      float* row0 = reinterpret_cast<float*>(depth.texel(x, row));
+      float* row1 = reinterpret_cast<float*>(depth.texel(x, row + kRows - 1));
+      Lanes values = loadRows(row0, row1);
+      pass = pass && compareDepth(test.compareOp, z, values);
+      if (none(pass)) continue;
+      if (test.writeEnable) {
+        stdx::where(pass, values) = z;
+        storeRows(values, row0, row1);
+      }
+    }
+    counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(pass));
+    auto* owners0 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row));
+    auto* owners1 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row + kRows - 1));
+    LaneInts ids = loadRows(owners0, owners1);
+    stdx::where((LaneInts(static_cast<std::int32_t>(laneBits(pass))) & kBit) != 0, ids) = static_cast<std::int32_t>(owner);
+    storeRows(ids, owners0, owners1);
   }
 }
 

@@ -20,6 +20,7 @@ class VisibilityBuffer {
   /// Starts a tile with an empty run.
   void begin(const Rect& tile);
   bool empty() const { return run_.empty(); }
+  const Rect& tile() const { return tile_; }
 
   /// Whether the primitive may be deferred: its draw tests early, overwrites every
   /// attachment of the target, and it is large enough for deferral to pay.
@@ -34,6 +35,10 @@ class VisibilityBuffer {
                     std::span<FragmentCounters> countersByDraw);
   /// The lanes (bit i = lane i) of the batch that the primitive `owner` now owns.
   void record(const QuadBatch& batch, std::uint64_t lanes, std::uint32_t owner);
+  /// Depth-tests the covered pixels of a whole 8x8 block inside the tile row by row (the
+  /// fast path of a D32F attachment) and records those that pass for `owner`.
+  void recordBlock(const RasterPrimitive& primitive, std::int32_t x, std::int32_t y, std::uint64_t mask, Image& depth,
+                   std::uint32_t owner, FragmentCounters& counters);
   /// The lanes of the batch were written directly: no deferred primitive owns them any more.
   void release(const QuadBatch& batch, std::uint64_t lanes) { record(batch, lanes, 0); }
 
@@ -60,7 +65,7 @@ class VisibilityBuffer {
   // 0 for none, else the index in run_ plus one.
   std::vector<std::uint32_t> owners_;
   std::vector<const RasterPrimitive*> run_;
-  std::int32_t minX_ = 0, minY_ = 0, maxX_ = -1, maxY_ = -1;  ///< pixels recorded in this run
+  std::int32_t minX_ = 0, minY_ = 0, maxX_ = -1, maxY_ = -1;  ///< bounds of the run's primitives in the tile
   std::vector<std::uint32_t> firstQuad_;                      ///< per owner, into quads_
   std::vector<OwnedQuad> quads_;
 };
