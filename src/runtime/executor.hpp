@@ -7,6 +7,7 @@
 
 #include "frame_arena.hpp"
 #include "pipeline/frontend/draw_frontend.hpp"
+#include "pipeline/raster/quad_emitter.hpp"
 #include "pipeline/raster/tile_bins.hpp"
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
@@ -17,7 +18,7 @@ namespace softgpu::detail {
 
 class Executor {
  public:
-  Executor(int threads, int tileSize);
+  Executor(int threads, int tileSize, bool hiddenSurfaceRemoval);
   /// Executes the commands; drawStatistics gets one entry per draw.
   void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics, StageTimings& timings);
   int threadCount() const { return pool_.size(); }
@@ -33,6 +34,7 @@ class Executor {
   FrameArena arena_;  ///< per-pass data of the submitting thread (draw contexts, shaded vertices)
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
+  std::vector<TileState> tileStateByWorker_;
 };
 
 }  // namespace softgpu::detail

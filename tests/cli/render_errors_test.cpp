@@ -85,6 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"point_size_negative", render({"--point-size", "-1"}), "--point-size", kUsageError},
         ErrorCase{"point_size_too_large", render({"--point-size", "1000"}), "--point-size", kUsageError},
         ErrorCase{"point_size_not_a_number", render({"--point-size", "big"}), "big", kUsageError},
+        ErrorCase{"hsr_unknown", render({"--hidden-surface-removal", "1"}), "--hidden-surface-removal", kUsageError},
         ErrorCase{"repeat_negative", render({"--repeat", "-1"}), "--repeat", kUsageError},
         ErrorCase{"repeat_not_a_number", render({"--repeat", "many"}), "--repeat", kUsageError},
         ErrorCase{"threads_negative", render({"--threads", "-2"}), "--threads", kUsageError},
