@@ -146,7 +146,7 @@ TEST(PipelineHiddenSurface, OverdrawIsShadedOncePerPixel) {
     for (int x = 0; x < kW; ++x) ASSERT_EQ(a.at(x, y).x, 7.0f) << x << "," << y;
 }
 
-TEST(PipelineHiddenSurface, BlendingLikeWritesSeeTheColorsBeneath) {
+TEST(PipelineHiddenSurface, BlendingAndMaskedWritesSeeTheColorsBeneath) {
   // A write-masked draw keeps the channels it does not write: those of the deferred layers
   // beneath must be shaded before it.
   PipelineState s = standardState();
@@ -170,6 +170,20 @@ TEST(PipelineHiddenSurface, BlendingLikeWritesSeeTheColorsBeneath) {
       ASSERT_EQ(f.at(x, y).x, 1.0f) << x << "," << y;  // red of layer 1 beneath
       ASSERT_EQ(f.at(x, y).y, 0.0f) << x << "," << y;  // green of layer 2 (attribute y = 0)
     }
+  // Blending, likewise: layer 2's red (2) adds to layer 1's (1).
+  PipelineState blendState = s;
+  blendState.depth = {true, false, CompareOp::Always};
+  blendState.colorBlend.attachments[0] = ColorBlendAttachment::additive();
+  const Pipeline<ColorShader> additive = device.createPipeline(blendState, ColorShader{});
+  const Frame g = runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
+    cb.bindPipeline(opaque);
+    cb.bindVertexBuffer(0, layers);
+    cb.draw(12);
+    cb.bindPipeline(additive);
+    cb.draw(6, 1, 12);
+  });
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) ASSERT_EQ(g.at(x, y).x, 3.0f) << x << "," << y;
 }
 
 TEST(PipelineHiddenSurface, HiZRejectsHiddenBlocksOfLargeTriangles) {
