@@ -23,6 +23,9 @@ find_package(tinyobjloader REQUIRED)
 find_library(SOFTGPU_STB_LIBRARY stb REQUIRED)
 add_library(stb UNKNOWN IMPORTED)
 set_target_properties(stb PROPERTIES IMPORTED_LOCATION "${SOFTGPU_STB_LIBRARY}")
+# Image files: OpenEXR (the format's reference library) reads and writes EXR, libpng writes PNG.
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)
 
 # --- the library ------------------------------------------------------------------------
 file(GLOB_RECURSE SOFTGPU_SOURCES CONFIGURE_DEPENDS src/*.cpp)
@@ -33,7 +36,8 @@ target_include_directories(softgpu
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(softgpu PUBLIC cxx_std_20)
-target_link_libraries(softgpu PUBLIC Threads::Threads PRIVATE tinyobjloader::tinyobjloader stb)
+target_link_libraries(softgpu PUBLIC Threads::Threads PRIVATE tinyobjloader::tinyobjloader stb
+                                             OpenEXR::OpenEXR PNG::PNG)
 softgpu_apply_options(softgpu)
 
 # --- the command-line program -----------------------------------------------------------

@@ -3,7 +3,7 @@
 # are fast and need no network).
 set -euo pipefail
 packages=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libstb-dev
-          libcli11-dev libosmesa6-dev)
+          libcli11-dev libosmesa6-dev libopenexr-dev libpng-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,7 +4,8 @@ include(GoogleTest)
 # Unit and property tests of every stage, through the public API where possible.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp support/*.cpp)
 add_executable(softgpu_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main)
+# stb_image_write makes the image files the loader tests read.
+target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main stb)
 target_include_directories(softgpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(softgpu_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 softgpu_apply_options(softgpu_tests)

@@ -1,37 +1,10 @@
-// Output files that appear whole or not at all: bytes go to a temporary file next to the target
-// (same directory, so the final rename never crosses file systems) and only commit() renames it
-// over the target. A run that fails at any point before that leaves the target as it was.
+// The CLI writes its output files through the library's AtomicFile (softgpu/io/atomic_file.hpp).
 #pragma once
 
-#include <cstddef>
-#include <filesystem>
-#include <span>
+#include "softgpu/io/atomic_file.hpp"
 
 namespace softgpu::cli {
 
-class AtomicFile {
- public:
-  /// Creates the temporary file ".NAME.tmp.PID" in the target's directory; throws
-  /// std::runtime_error naming it when that fails (no such directory, no permission, ...).
-  explicit AtomicFile(std::filesystem::path target);
-  /// Removes the temporary file unless commit() succeeded.
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  /// Appends bytes; throws std::runtime_error naming the file when the write fails (disk full, ...).
-  void write(std::span<const std::byte> bytes);
-  /// Flushes the data to disk, closes the file and renames it over the target; throws
-  /// std::runtime_error on failure (the temporary file is then removed by the destructor).
-  void commit();
-
-  const std::filesystem::path& target() const { return target_; }
-
- private:
-  std::filesystem::path target_;
-  std::filesystem::path temp_;
-  int fd_ = -1;
-  bool committed_ = false;
-};
+using softgpu::AtomicFile;
 
 }  // namespace softgpu::cli

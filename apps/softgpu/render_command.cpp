@@ -15,8 +15,8 @@
 
 #include "atomic_file.hpp"
 #include "model_source.hpp"
-#include "png_output.hpp"
 #include "softgpu/device.hpp"
+#include "softgpu/io/image_file.hpp"
 #include "softgpu/math/condition.hpp"
 #include "softgpu/math/projection.hpp"
 #include "stats_json.hpp"
@@ -41,6 +41,8 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
   }();
   return choices;
 }
+
+constexpr std::array<Choice<int>, 2> kPngBitsChoices{{{"8", 8}, {"16", 16}}};
 
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
@@ -168,8 +170,14 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
                  "OBJ file, or a built-in model when no such file exists: " + builtinNameList() +
                      " (default: the teapot)")
       ->type_name("MODEL");
-  cmd.add_option("-o,--output", o.output, "output PNG (default: MODEL's name with .png, in the current directory)")
+  cmd.add_option("-o,--output", o.output,
+                 "output image, by extension: .png (8-bit RGB) or .exr (float RGB) (default: MODEL's name with .png, "
+                 "in the current directory)")
       ->type_name("FILE");
+  addParsedOption(
+      cmd, "--png-bits", o.pngBits,
+      [](std::string_view value) { return parseChoice<int>(value, kPngBitsChoices); },
+      "8|16", "bits per channel of a PNG output (default 8)");
   addParsedOption(cmd, "--size", o.size, parseSize, "WxH",
                   "image size (default " + std::to_string(defaults.width) + "x" + std::to_string(defaults.height) +
                       ")");
@@ -230,6 +238,12 @@ int runRender(const RenderOptions& o) {
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   const fs::path output = outputPath(o);
+  ImageOutputFormat outputFormat{};
+  try {
+    outputFormat = imageOutputFormatFor(output);
+  } catch (const IoError& e) {
+    throw CLI::ValidationError("--output", e.what());
+  }
   if (!o.depthOut.empty() && fs::path(o.depthOut).lexically_normal() == output.lexically_normal())
     throw CLI::ValidationError("--depth-out", o.depthOut + " is also the PNG output");
 
@@ -249,15 +263,16 @@ int runRender(const RenderOptions& o) {
   const FrameTimes times = renderTimedFrames(renderer, o.repeat);
 
   // Both files are complete on disk before either replaces its target.
-  AtomicFile png(output);
-  png.write(encodePngRgb(renderer.color()));
+  // RGB only, as lpref writes its images.
+  AtomicFile image(output);
+  image.write(encodeImage(renderer.color(), outputFormat, output, {.pngBits = o.pngBits, .alpha = false}));
   std::optional<AtomicFile> depth;
   if (!o.depthOut.empty()) {
     const std::vector<float> depthValues = renderer.depth().readFloats();
     depth.emplace(o.depthOut);
     depth->write(depthBytes(depthValues));
   }
-  png.commit();
+  image.commit();
   if (depth) depth->commit();
 
   // With --stats stdout carries only the JSON line, so that it can be piped as is.

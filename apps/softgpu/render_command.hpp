@@ -19,6 +19,7 @@ struct RenderOptions {
   std::string model;            ///< OBJ path or built-in name; empty: the built-in teapot
   std::string output;           ///< empty: <model name>.png in the current directory
   std::string depthOut;         ///< empty: no depth file
+  int pngBits = 8;              ///< bits per channel of a PNG output
   MeshRenderSettings settings;  ///< everything but the camera and the size
   std::optional<Size> size;
   std::optional<vec3> eye, target, up;

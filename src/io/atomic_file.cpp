@@ -1,26 +1,30 @@
 // Write-to-temporary-then-rename output files, on POSIX calls so that every failure has an
 // errno to report and the data can be fsync'ed before the rename makes it visible.
-#include "atomic_file.hpp"
+#include "softgpu/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
-namespace softgpu::cli {
+#include "softgpu/io/io_error.hpp"
+
+namespace softgpu {
 namespace {
 
-/// "cannot write TARGET (STEP TEMP): strerror", naming the file the user asked for first. The
+/// "TARGET: cannot write (STEP TEMP): strerror", naming the file the user asked for first. The
 /// caller passes errno straight in: no argument allocates, so nothing can change it first.
 [[noreturn]] void throwErrno(int error, const std::filesystem::path& target, const char* step,
                              const std::filesystem::path& temp) {
-  throw std::runtime_error("cannot write " + target.string() + " (" + step + " " + temp.string() +
-                           "): " + std::strerror(error));
+  throw IoError(target, std::string("cannot write (") + step + " " + temp.string() + "): " + std::strerror(error));
 }
+
+/// Tells apart the temporary files of one process, which may write the same target from two threads.
+std::atomic<unsigned> temporaryCounter{0};
 
 }  // namespace
 
@@ -30,6 +34,8 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   name += target_.filename().string();
   name += ".tmp.";
   name += std::to_string(static_cast<long>(::getpid()));
+  name += '.';
+  name += std::to_string(temporaryCounter.fetch_add(1, std::memory_order_relaxed));
   temp_ = target_.parent_path() / name;
   // O_EXCL: never write through a file (or a symlink) someone else put at the temporary path.
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -61,4 +67,4 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-}  // namespace softgpu::cli
+}  // namespace softgpu
