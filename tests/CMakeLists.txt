@@ -27,7 +27,8 @@ endif()
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 if(CLI_TEST_SOURCES)
   add_executable(softgpu_cli_tests ${CLI_TEST_SOURCES})
-  target_link_libraries(softgpu_cli_tests PRIVATE GTest::gtest_main stb)
+  # The library's image loader reads back the EXR and 16-bit PNG outputs.
+  target_link_libraries(softgpu_cli_tests PRIVATE GTest::gtest_main stb softgpu)
   target_compile_definitions(softgpu_cli_tests PRIVATE SOFTGPU_CLI="$<TARGET_FILE:softgpu_cli>"
                              SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(softgpu_cli_tests softgpu_cli)
