@@ -2,6 +2,7 @@
 #include "model_source.hpp"
 
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -48,7 +49,12 @@ bool isModelFile(const std::string& model) {
 
 Mesh loadModel(const std::string& model, std::optional<int> tessellation) {
   if (model.empty()) return makeTeapot(tessellation.value_or(kTeapotDefault));
-  if (isModelFile(model)) return loadObj(model);
+  if (isModelFile(model)) {
+    std::vector<std::string> warnings;
+    Mesh mesh = loadObj(model, warnings);
+    for (const std::string& warning : warnings) std::cerr << "softgpu: warning: " << warning << '\n';
+    return mesh;
+  }
   if (tessellation) {
     if (model == "teapot") return makeTeapot(*tessellation);
     if (model == "sphere") return makeUvSphere(2 * *tessellation, *tessellation);

@@ -9,8 +9,11 @@
 // gives the same correctly rounded floats as lpref's strtof and keeps NaN and inf.
 #include "softgpu/scene/obj_loader.hpp"
 
+#include "softgpu/scene/mtl_loader.hpp"
+
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -21,6 +24,7 @@
 #include <streambuf>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace softgpu {
@@ -120,13 +124,23 @@ struct VertexData {
   std::vector<vec3> normals;
   std::vector<vec2> texcoords;
   std::vector<std::size_t> faceLines;  ///< line number of each `f` line, in order
+  // Materials: `mtllib` lines (line number, arguments), the distinct `usemtl` names, and for
+  // each face the index of its name (or Mesh::kDefaultMaterial before any usemtl).
+  std::vector<std::pair<std::size_t, std::string>> materialLibraries;
+  std::vector<std::string> materialNames;
+  std::vector<std::uint32_t> faceMaterialNames;
+  /// Filled from faceMaterialNames once the libraries are read: each face's index into Mesh::materials.
+  std::vector<std::uint32_t> faceMaterials;
 };
+
+std::string trimmed(std::string_view s);
 
 // Reads the numbers of `v`, `vn` and `vt` lines and checks the corner count of `f` lines.
 // A line is one of these when, after leading blanks, it starts with the keyword and a blank:
 // the test tinyobjloader makes, so our counts and its counts are of the same lines.
 VertexData scanVertexData(std::string_view text, const ErrorReporter& error) {
   VertexData data;
+  std::uint32_t currentMaterial = Mesh::kDefaultMaterial;
   forEachLine(text, [&](std::size_t lineNumber, std::string_view line) {
     std::size_t i = 0;
     while (i < line.size() && isBlank(line[i])) ++i;
@@ -167,6 +181,18 @@ VertexData scanVertexData(std::string_view text, const ErrorReporter& error) {
         error.failAtLine(lineNumber, "a face with " + std::to_string(corners) + " corners; at most " +
                                          std::to_string(kMaxFaceCorners) + " are supported (tinyobjloader)");
       data.faceLines.push_back(lineNumber);
+      data.faceMaterialNames.push_back(currentMaterial);
+    } else if (keyword("mtllib")) {
+      data.materialLibraries.emplace_back(lineNumber, trimmed(line.substr(6)));
+    } else if (keyword("usemtl") || trimmed(line) == "usemtl") {
+      const std::string name = trimmed(line.substr(6));
+      if (name.empty()) {
+        currentMaterial = Mesh::kDefaultMaterial;
+        return;
+      }
+      const auto known = std::find(data.materialNames.begin(), data.materialNames.end(), name);
+      currentMaterial = static_cast<std::uint32_t>(known - data.materialNames.begin());
+      if (known == data.materialNames.end()) data.materialNames.push_back(name);
     }
   });
   return data;
@@ -262,10 +288,16 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
     }
     return it->second;
   };
+  const bool anyMaterial = std::any_of(data.faceMaterials.begin(), data.faceMaterials.end(),
+                                       [](std::uint32_t m) { return m != Mesh::kDefaultMaterial; });
+  if (anyMaterial) mesh.triangleMaterials.reserve(triangleTotal);
+  std::size_t face = 0;
   for (const tinyobj::shape_t& shape : shapes) {
     MeshGroup group{trimmed(shape.name), static_cast<std::uint32_t>(mesh.triangleCount()), 0};
     std::size_t offset = 0;
     for (const unsigned char cornerCount : shape.mesh.num_face_vertices) {
+      if (anyMaterial) mesh.triangleMaterials.insert(mesh.triangleMaterials.end(), cornerCount - 2u, data.faceMaterials[face]);
+      ++face;
       const tinyobj::index_t* corners = &shape.mesh.indices[offset];
       const std::uint32_t first = vertexFor(corners[0]);
       std::uint32_t previous = vertexFor(corners[1]);
@@ -289,12 +321,61 @@ Mesh buildMesh(const VertexData& data, const std::vector<tinyobj::shape_t>& shap
   return mesh;
 }
 
-Mesh loadObjText(std::string& text, const ErrorReporter& error) {
+/// The libraries a `mtllib` line names, relative to the OBJ's directory: several names separated
+/// by blanks (the OBJ specification), or one name with blanks in it when that file exists.
+std::vector<fs::path> libraryPaths(const fs::path& directory, const std::string& arguments) {
+  std::error_code ec;
+  if (fs::exists(directory / arguments, ec)) return {directory / arguments};
+  std::vector<fs::path> paths;
+  for (const std::string_view name : splitTokens(arguments)) paths.push_back(directory / std::string(name));
+  return paths;
+}
+
+/// Reads the OBJ's material libraries into `materials` and maps each face's usemtl name to its
+/// index there (the first material of that name), warning about what is missing.
+void resolveMaterials(VertexData& data, const fs::path& objPath, std::vector<Material>& materials,
+                      std::vector<std::string>& warnings) {
+  std::unordered_set<std::string> readLibraries;
+  for (const auto& [line, arguments] : data.materialLibraries) {
+    for (const fs::path& library : libraryPaths(objPath.parent_path(), arguments)) {
+      if (!readLibraries.insert(library.lexically_normal().string()).second) continue;
+      std::error_code ec;
+      if (!fs::exists(library, ec)) {
+        warnings.push_back(objPath.string() + ": line " + std::to_string(line) + ": the material library " +
+                           library.string() + " does not exist; its materials get the default material");
+        continue;
+      }
+      std::vector<Material> more = loadMtl(library, warnings);
+      materials.insert(materials.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    }
+  }
+  std::unordered_map<std::string, std::uint32_t> indexOfName;
+  for (std::size_t i = 0; i < materials.size(); ++i) indexOfName.try_emplace(materials[i].name, static_cast<std::uint32_t>(i));
+  std::vector<std::uint32_t> materialOfName(data.materialNames.size(), Mesh::kDefaultMaterial);
+  for (std::size_t n = 0; n < data.materialNames.size(); ++n) {
+    const auto found = indexOfName.find(data.materialNames[n]);
+    if (found != indexOfName.end()) {
+      materialOfName[n] = found->second;
+    } else {
+      warnings.push_back(objPath.string() + ": usemtl " + data.materialNames[n] +
+                         ": no such material in the material libraries; its faces get the default material");
+    }
+  }
+  data.faceMaterials.resize(data.faceMaterialNames.size());
+  for (std::size_t f = 0; f < data.faceMaterialNames.size(); ++f)
+    data.faceMaterials[f] =
+        data.faceMaterialNames[f] == Mesh::kDefaultMaterial ? Mesh::kDefaultMaterial : materialOfName[data.faceMaterialNames[f]];
+}
+
+Mesh loadObjText(std::string& text, const ErrorReporter& error, const fs::path& path,
+                 std::vector<std::string>& warnings) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) error.fail("is empty");
   if (const void* nul = std::memchr(text.data(), '\0', text.size()))
     error.fail("binary data (a NUL byte at offset " + std::to_string(static_cast<const char*>(nul) - text.data()) +
                "): not an OBJ text file");
-  const VertexData data = scanVertexData(text, error);
+  VertexData data = scanVertexData(text, error);
+  std::vector<Material> mtlMaterials;
+  resolveMaterials(data, path, mtlMaterials, warnings);
 
   TextStreambuf buffer(text);
   std::istream stream(&buffer);
@@ -302,7 +383,8 @@ Mesh loadObjText(std::string& text, const ErrorReporter& error) {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warning, parseError;
-  // No material reader: a model never makes us open other files. triangulate = false, because
+  // No material reader: `mtllib` and `usemtl` are read by our own scan and loadMtl, which
+  // report lines and missing files as we want them. triangulate = false, because
   // tinyobjloader would split quads along their shorter diagonal and change triangle order.
   const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &parseError, &stream,
                                        /*readMatFn=*/nullptr, /*triangulate=*/false,
@@ -313,16 +395,23 @@ Mesh loadObjText(std::string& text, const ErrorReporter& error) {
   if (attrib.vertices.size() != data.positions.size() * 3 || attrib.normals.size() != data.normals.size() * 3 ||
       attrib.texcoords.size() != data.texcoords.size() * 2)
     error.fail("inconsistent vertex counts from tinyobjloader");
-  return buildMesh(data, shapes, error);
+  Mesh mesh = buildMesh(data, shapes, error);
+  mesh.materials = std::move(mtlMaterials);
+  return mesh;
 }
 
 }  // namespace
 
 Mesh loadObj(const std::filesystem::path& path) {
+  std::vector<std::string> ignored;
+  return loadObj(path, ignored);
+}
+
+Mesh loadObj(const std::filesystem::path& path, std::vector<std::string>& warnings) {
   const ErrorReporter error(path);
   try {
     std::string text = readWholeFile(path, error);
-    return loadObjText(text, error);
+    return loadObjText(text, error, path, warnings);
   } catch (const std::bad_alloc&) {
     error.fail("out of memory while loading (is the file too large?)");
   } catch (const std::length_error&) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "softgpu/math/vec.hpp"
+#include "softgpu/scene/material.hpp"
 
 namespace softgpu {
 
@@ -23,6 +24,13 @@ struct Mesh {
   std::vector<vec2> texcoords;       ///< one per position, or empty when the source has none
   std::vector<std::uint32_t> indices;  ///< three per triangle, in face order (polygons fan-split)
   std::vector<MeshGroup> groups;     ///< named groups of consecutive triangles (OBJ `g`/`o`)
+  std::vector<Material> materials;   ///< the materials of the model's MTL files, in file order
+  /// The material (an index into materials) of each triangle, or kDefaultMaterial for a
+  /// triangle without one; empty when the model uses no material at all.
+  std::vector<std::uint32_t> triangleMaterials;
+
+  /// The material index of triangles that have none: the renderer's own settings apply.
+  static constexpr std::uint32_t kDefaultMaterial = 0xFFFFFFFFu;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
