@@ -103,7 +103,53 @@ void checkChannels(const Imf::ChannelList& channels, const std::filesystem::path
   luminanceOnly = !color;
 }
 
+/// Walks the header(s) (OpenEXR file layout: magic, version, then per header attributes of
+/// name NUL, type NUL, int32 size, value, ended by a NUL byte; multi-part files have several
+/// headers ended by an empty one) and refuses an attribute whose size exceeds what is left of
+/// the file. OpenEXR allocates an attribute's stated size before reading it, so without this
+/// a 100-byte file could make it allocate 2 GB (found by tests/fuzz/fuzz_exr).
+void checkExrHeaderSizes(std::span<const std::byte> bytes, const std::filesystem::path& name) {
+  constexpr std::size_t kMaxNameLength = 255;      // with the "long names" flag; 31 without
+  constexpr std::uint32_t kMultiPartFlag = 0x1000;  // version field bit 12
+  const auto truncated = [&] { return IoError(name, "the OpenEXR header ends early (truncated or corrupt)"); };
+  if (bytes.size() < 8) throw truncated();
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + 4, 4);  // little-endian, as on this host
+  const bool multiPart = (version & kMultiPartFlag) != 0;
+  std::size_t pos = 8;
+  const auto readName = [&] {
+    std::size_t length = 0;
+    while (pos < bytes.size() && bytes[pos] != std::byte{0}) {
+      ++pos;
+      if (++length > kMaxNameLength) throw IoError(name, "corrupt OpenEXR header: an attribute name or type is too long");
+    }
+    if (pos >= bytes.size()) throw truncated();
+    ++pos;  // the NUL
+    return length;
+  };
+  for (;;) {                           // headers
+    if (readName() == 0) {             // an empty header: the end of a multi-part file's headers
+      if (!multiPart || pos == 9) throw IoError(name, "corrupt OpenEXR header: no attributes");
+      return;
+    }
+    for (;;) {                         // attributes after the first name
+      readName();                      // type
+      if (bytes.size() - pos < 4) throw truncated();
+      std::int32_t size = 0;
+      std::memcpy(&size, bytes.data() + pos, 4);
+      pos += 4;
+      if (size < 0 || static_cast<std::uint64_t>(size) > bytes.size() - pos)
+        throw IoError(name, "corrupt OpenEXR header: an attribute of " + std::to_string(size) + " bytes, with " +
+                                std::to_string(bytes.size() - pos) + " bytes left in the file");
+      pos += static_cast<std::size_t>(size);
+      if (readName() == 0) break;      // the NUL that ends this header
+    }
+    if (!multiPart) return;
+  }
+}
+
 Image readExr(std::span<const std::byte> bytes, const std::filesystem::path& name, const ImageLoadOptions& options) {
+  checkExrHeaderSizes(bytes, name);
   MemoryInputStream stream(bytes, name.string());
   Imf::InputFile file(stream, 0);
   const Imf::Header& header = file.header();

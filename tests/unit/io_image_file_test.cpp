@@ -408,6 +408,32 @@ TEST_F(ImageFileTest, HdrRunLengthOfZeroIsAnError) {
   expectIoError([&] { decodeImage(hdr, "zero.hdr"); }, "zero.hdr", "run length of zero");
 }
 
+TEST_F(ImageFileTest, JpegHuffmanTableOfMoreThan256CodesIsAnError) {
+  // stb_image would write past its table; the loader's walk over the segments refuses it.
+  std::vector<std::uint8_t> rgb(8 * 8 * 3, 100);
+  std::vector<std::byte> jpeg;
+  ASSERT_TRUE(stbi_write_jpg_to_func(appendTo, &jpeg, 8, 8, 3, rgb.data(), 90));
+  EXPECT_NO_THROW(decodeImage(jpeg, "ok.jpg"));
+  const std::byte dht[2] = {std::byte{0xFF}, std::byte{0xC4}};
+  const auto found = std::search(jpeg.begin(), jpeg.end(), std::begin(dht), std::end(dht));
+  ASSERT_NE(found, jpeg.end());
+  const std::size_t counts = static_cast<std::size_t>(found - jpeg.begin()) + 5;  // marker, length, class/id
+  for (int i = 0; i < 16; ++i) jpeg[counts + i] = std::byte{200};  // 3200 codes
+  expectIoError([&] { decodeImage(jpeg, "dht.jpg"); }, "dht.jpg", "Huffman table of 3200 codes");
+}
+
+TEST_F(ImageFileTest, ExrAttributeLargerThanTheFileIsRefused) {
+  // OpenEXR would allocate the size an attribute states before reading it.
+  std::vector<std::byte> exr = encodeImage(floatPattern(2, 2), ImageOutputFormat::Exr, "x.exr");
+  const std::string attribute("pixelAspectRatio\0float\0", 23);
+  const auto found = std::search(exr.begin(), exr.end(), attribute.begin(), attribute.end(),
+                                 [](std::byte b, char c) { return b == static_cast<std::byte>(c); });
+  ASSERT_NE(found, exr.end());
+  const std::int32_t huge = 0x7fffffff;
+  std::memcpy(exr.data() + (found - exr.begin()) + attribute.size(), &huge, 4);
+  expectIoError([&] { decodeImage(exr, "attr.exr"); }, "attr.exr", "an attribute of 2147483647 bytes");
+}
+
 /// Puts a big-endian 32-bit value at `at` (PNG's IHDR width and height).
 void putBigEndian(std::vector<std::byte>& bytes, std::size_t at, std::uint32_t value) {
   for (int i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::byte>(value >> (24 - 8 * i));

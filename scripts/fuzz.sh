@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the loader fuzzers (tests/fuzz) with clang 14 in build/fuzz and runs each for a bounded
+# time, starting from seed corpora the script generates (build/fuzz/corpus/TARGET). Exits
+# non-zero when any fuzzer finds a crash, a hang, a leak or a sanitizer report; the input that
+# did it is saved in build/fuzz/artifacts/.
+#   SOFTGPU_FUZZ_SECONDS   seconds per fuzzer (default 60)
+#   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build/fuzz"
+seconds=${SOFTGPU_FUZZ_SECONDS:-60}
+targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl})
+
+# clang and its libFuzzer runtime, only for this script (the main build uses g++).
+missing=()
+for p in clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev cmake; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing missing packages: ${missing[*]}"
+  sudo=""; [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi
+
+cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds
+"$build/make_fuzz_seeds" "$build/corpus"
+mkdir -p "$build/artifacts"
+# A private temporary directory (fuzz_obj_mtl writes its files there), removed at the end.
+export TMPDIR=$(mktemp -d)
+trap 'rm -rf "$TMPDIR"' EXIT
+
+failed=()
+for target in "${targets[@]}"; do
+  echo "== $target for ${seconds}s"
+  # -timeout: an input taking 10 s is a hang; -rss_limit_mb: the loaders bound their memory well below.
+  if ! "$build/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+       -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" 2> "$build/$target.log"; then
+    failed+=("$target")
+    tail -n 40 "$build/$target.log"
+  else
+    grep -E "^stat::number_of_executed_units|^#[0-9]+.*DONE" "$build/$target.log" | tail -n 2 || true
+  fi
+done
+if ((${#failed[@]})); then
+  echo "fuzzers that failed: ${failed[*]} (inputs in $build/artifacts, logs in $build/*.log)"
+  exit 1
+fi
+echo "all fuzzers ran ${seconds}s without a finding"
