@@ -3,6 +3,7 @@
 
 #include "softgpu/buffer.hpp"
 #include "softgpu/command_buffer.hpp"
+#include "softgpu/derivatives.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
 #include "softgpu/format.hpp"
@@ -11,5 +12,8 @@
 #include "softgpu/pipeline.hpp"
 #include "softgpu/pipeline_state.hpp"
 #include "softgpu/queue.hpp"
+#include "softgpu/sampler.hpp"
 #include "softgpu/shader.hpp"
 #include "softgpu/statistics.hpp"
+#include "softgpu/texture.hpp"
+#include "softgpu/texture_functions.hpp"

@@ -1,0 +1,118 @@
+// Texel reads of the texture kernels: per-lane level numbers from the texture's level table,
+// texel addresses in the tiled or linear layout, and the load and decode of texels at
+// per-lane addresses. RGBA8 (UNORM and sRGB, through a 256-entry table) and 32-bit float
+// texels decode in SIMD; other formats decode lane by lane through decodeColor.
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cstring>
+
+#include "softgpu/detail/lane_gather.hpp"
+#include "softgpu/format.hpp"
+#include "softgpu/math/vec.hpp"
+#include "softgpu/texture.hpp"
+
+namespace softgpu::detail {
+
+/// The sRGB decode of each 8-bit value (KDFS 13.3), computed once.
+inline const std::array<float, 256>& srgbDecodeTable() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) t[i] = srgbToLinear(static_cast<float>(i) / 255.0f);
+    return t;
+  }();
+  return table;
+}
+
+/// Addressing numbers of the level each lane reads.
+template <class F> struct LevelLanes {
+  IntT<F> offset, widthInt, blocksPerRow, sliceStride;
+  F width, height, depth;
+};
+
+template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const IntT<F>& level) {
+  using I = IntT<F>;
+  LevelLanes<F> l;
+  if constexpr (kIsLanes<F>) {
+    // Usually every lane is at the same level: one table read then.
+    const int first = level[0];
+    if (stdx::all_of(level == first)) {
+      l.offset = I(t.offset[first]);
+      l.widthInt = I(t.width[first]);
+      l.blocksPerRow = I(t.blocksPerRow[first]);
+      l.sliceStride = I(t.sliceStride[first]);
+      l.width = F(static_cast<float>(t.width[first]));
+      l.height = F(static_cast<float>(t.height[first]));
+      l.depth = F(static_cast<float>(t.depth[first]));
+      return l;
+    }
+  }
+  l.offset = generate<I>([&](int i) { return t.offset[laneOf(level, i)]; });
+  l.widthInt = generate<I>([&](int i) { return t.width[laneOf(level, i)]; });
+  l.blocksPerRow = generate<I>([&](int i) { return t.blocksPerRow[laneOf(level, i)]; });
+  l.sliceStride = generate<I>([&](int i) { return t.sliceStride[laneOf(level, i)]; });
+  l.width = toFloat<F>(l.widthInt);
+  l.height = toFloat<F>(generate<I>([&](int i) { return t.height[laneOf(level, i)]; }));
+  l.depth = toFloat<F>(generate<I>([&](int i) { return t.depth[laneOf(level, i)]; }));
+  return l;
+}
+
+/// Byte offset (from Texture::data()) of texel (x, y) of slice `slice`; coordinates are in range.
+template <class F>
+IntT<F> texelByteOffset(const LevelLanes<F>& l, bool tiled, int texelSize, const IntT<F>& x, const IntT<F>& y,
+                        const IntT<F>& slice) {
+  IntT<F> index;
+  if (tiled) index = (((y >> 2) * l.blocksPerRow + (x >> 2)) << 4) | ((y & 3) << 2) | (x & 3);
+  else index = y * l.widthInt + x;
+  return l.offset + slice * l.sliceStride + index * texelSize;
+}
+
+/// The texels at per-lane byte offsets, decoded to linear RGBA.
+template <class F> vec4T<F> loadTexels(Format format, const std::byte* data, const IntT<F>& offset) {
+  using I = IntT<F>;
+  const auto word = [&](int i, int byte) {
+    std::int32_t w;
+    std::memcpy(&w, data + laneOf(offset, i) + byte, 4);
+    return w;
+  };
+  switch (format) {
+    case Format::RGBA8_UNORM: {
+      const I w = generate<I>([&](int i) { return word(i, 0); });
+      constexpr float k = 1.0f / 255.0f;
+      return {toFloat<F>(w & 255) * k, toFloat<F>((w >> 8) & 255) * k, toFloat<F>((w >> 16) & 255) * k,
+              toFloat<F>((w >> 24) & 255) * k};
+    }
+    case Format::RGBA8_SRGB: {
+      const I w = generate<I>([&](int i) { return word(i, 0); });
+      const std::array<float, 256>& lut = srgbDecodeTable();
+      const auto channel = [&](int shift) { return generate<F>([&](int i) { return lut[(laneOf(w, i) >> shift) & 255]; }); };
+      return {channel(0), channel(8), channel(16), toFloat<F>((w >> 24) & 255) * (1.0f / 255.0f)};
+    }
+    case Format::R32_FLOAT:
+    case Format::D32_FLOAT: {
+      const F r = generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); });
+      return {r, F(0.0f), F(0.0f), F(1.0f)};
+    }
+    case Format::RGBA32_FLOAT:
+      return {generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 4)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 8)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 12)); })};
+    default: break;
+  }
+  // Other formats: one texel at a time through the format's own decoder.
+  if constexpr (kIsLanes<F>) {
+    alignas(64) std::array<float, kLaneCount> c[4];
+    for (int i = 0; i < kLaneCount; ++i) {
+      const vec4 t = decodeColor(format, data + offset[i]);
+      for (int k = 0; k < 4; ++k) c[k][i] = t[k];
+    }
+    return {F(c[0].data(), stdx::vector_aligned), F(c[1].data(), stdx::vector_aligned),
+            F(c[2].data(), stdx::vector_aligned), F(c[3].data(), stdx::vector_aligned)};
+  } else {
+    return decodeColor(format, data + offset);
+  }
+}
+
+}  // namespace softgpu::detail
