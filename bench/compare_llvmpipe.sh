@@ -10,7 +10,7 @@
 #   R=1 N=3 bench/compare_llvmpipe.sh         # smoke test
 #   SCENES="bunny layers" THREADS=2 bench/compare_llvmpipe.sh
 #
-# Environment: R, N, SCENES (bunny ogre tiny layers teapot), THREADS ("1 2"), MODELS (the
+# Environment: R, N, SCENES (bunny ogre tiny layers teapot textured), THREADS ("1 2"), MODELS (the
 # shared models), LPREF_SRC, BUILD_DIR (softgpu's Release build, default build/bench-release),
 # OUT (default build/bench). Prints a Markdown table on stdout; progress goes to stderr, every
 # run's JSON line (its --stats / lpref line plus tool, scene, round, max_rss_kib) to
@@ -20,7 +20,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 R=${R:-5}
 N=${N:-20}
-SCENES=${SCENES:-"bunny ogre tiny layers teapot"}
+SCENES=${SCENES:-"bunny ogre tiny layers teapot textured"}
 THREADS=${THREADS:-"1 2"}
 MODELS=${MODELS:-$ROOT/../shared/models}
 LPREF_SRC=${LPREF_SRC:-$ROOT/../shared/anchors/lpref}
@@ -37,7 +37,7 @@ note() { echo "compare_llvmpipe.sh: $*" >&2; }
 [[ $N =~ ^[1-9][0-9]*$ ]] || die "N (timed frames per run) must be a positive integer, got '$N'"
 for t in $THREADS; do [[ $t =~ ^[1-9][0-9]*$ ]] || die "THREADS must list positive integers, got '$THREADS'"; done
 for s in $SCENES; do
-  case $s in bunny | ogre | tiny | layers | teapot) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot)" ;; esac
+  case $s in bunny | ogre | tiny | layers | teapot | textured) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured)" ;; esac
 done
 [[ -d $LPREF_SRC ]] || die "lpref sources not found at $LPREF_SRC (set LPREF_SRC)"
 command -v python3 >/dev/null || die "python3 is needed (scene generation and the table)"
@@ -85,15 +85,19 @@ if [[ ! -s $OUT/scenes/tiny.obj || ! -s $OUT/scenes/layers.obj || $ROOT/bench/ma
 fi
 "$SOFTGPU" export teapot -o "$OUT/scenes/teapot.obj" >/dev/null || die "softgpu export teapot failed"
 
-# scene NAME -> OBJ, SIZE (WxH), SHADING, CLIP (1: clip-space positions, no camera)
+# scene NAME -> OBJ, SIZE (WxH), SHADING, CLIP (1: clip-space positions, no camera), TEXTURE
+# (the texture mode's image: sampled trilinear with repeat by both, mips from each one's generator)
 scene() {
+  TEXTURE=""
   case $1 in
     bunny) OBJ=$MODELS/stanford-bunny.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;
     ogre) OBJ=$MODELS/ogre.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;  # the largest mesh (124,008 triangles)
     tiny) OBJ=$OUT/scenes/tiny.obj SIZE=1920x1080 SHADING=unlit CLIP=1 ;;
     layers) OBJ=$OUT/scenes/layers.obj SIZE=3840x2160 SHADING=phong CLIP=1 ;;
     teapot) OBJ=$OUT/scenes/teapot.obj SIZE=1280x720 SHADING=phong CLIP=0 ;;
+    textured) OBJ=$MODELS/spot.obj SIZE=1920x1080 SHADING=texture CLIP=0 TEXTURE=$MODELS/spot_texture.png ;;
   esac
+  [[ -z $TEXTURE || -f $TEXTURE ]] || die "scene $1: texture $TEXTURE not found"
   [[ -f $OBJ ]] || die "scene $1: $OBJ not found (set MODELS for the shared models)"
 }
 
@@ -124,6 +128,7 @@ run_one() {
       --threads "$threads" --out "$OUT/img/llvmpipe-$name.png")
     if ((CLIP)); then cmd+=(--clip-space); else cmd+=(--auto-camera); fi
   fi
+  if [[ -n $TEXTURE ]]; then cmd+=(--texture "$TEXTURE" --filter trilinear --wrap repeat); fi
   if ! /usr/bin/time -v -o "$base.time" "${cmd[@]}" >"$base.out" 2>"$base.err"; then
     cat "$base.err" >&2
     die "$tool failed on scene $name ($threads threads): ${cmd[*]}"

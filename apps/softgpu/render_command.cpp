@@ -32,10 +32,10 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 std::span<const Choice<ShadingMode>> shadingChoices() {
   // Built from the library's names, so the CLI accepts exactly what the renderer calls its modes.
-  static const std::array<Choice<ShadingMode>, 7> choices = [] {
+  static const std::array<Choice<ShadingMode>, 8> choices = [] {
     const std::array modes{ShadingMode::Phong,  ShadingMode::Gouraud, ShadingMode::Flat, ShadingMode::Unlit,
-                           ShadingMode::Normal, ShadingMode::Depth,   ShadingMode::Id};
-    std::array<Choice<ShadingMode>, 7> table{};
+                           ShadingMode::Normal, ShadingMode::Depth,   ShadingMode::Id,   ShadingMode::Texture};
+    std::array<Choice<ShadingMode>, 8> table{};
     for (std::size_t i = 0; i < table.size(); ++i) table[i] = {shadingModeName(modes[i]), modes[i]};
     return table;
   }();
@@ -208,6 +208,17 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
                   "background color, 0..1 (default " + text(defaults.background) + ")");
   addParsedOption(cmd, "--light", o.settings.lightDir, parseDirection, "X,Y,Z",
                   "view-space direction towards the light (default " + text(defaults.lightDir) + ")");
+  cmd.add_option("--texture", o.texture,
+                 "image file (PNG, JPEG, TGA, BMP, ...) as the model's base color texture; OBJ v = 0 is the "
+                 "image's bottom row. Needed by --shading texture; phong and gouraud multiply by it")
+      ->type_name("FILE");
+  addParsedOption(
+      cmd, "--filter", o.filter, [](std::string_view value) { return parseChoice(value, textureFilterChoices()); },
+      joined(choiceNames(textureFilterChoices()), "|"),
+      "texture filter (default trilinear; nearest and linear read the base level only)");
+  addParsedOption(
+      cmd, "--wrap", o.wrap, [](std::string_view value) { return parseChoice(value, textureWrapChoices()); },
+      joined(choiceNames(textureWrapChoices()), "|"), "texture address mode for u and v (default repeat)");
   CLI::Option* clipSpace = cmd.add_flag("--clip-space", o.settings.clipSpace,
                                         "MODEL's positions are clip-space x, y, z and optional w: no camera");
   for (CLI::Option* option : camera) clipSpace->excludes(option);
@@ -233,8 +244,19 @@ int runRender(const RenderOptions& o) {
   if (!o.depthOut.empty() && fs::path(o.depthOut).lexically_normal() == output.lexically_normal())
     throw CLI::ValidationError("--depth-out", o.depthOut + " is also the PNG output");
 
+  if (o.settings.shading == ShadingMode::Texture && o.texture.empty())
+    throw CLI::ValidationError("--shading", "texture needs --texture FILE");
   const Mesh mesh = loadModel(o.model);
   MeshRenderSettings settings = o.settings;
+  if (!o.texture.empty()) {
+    const bool usesTexture = settings.shading == ShadingMode::Texture || settings.shading == ShadingMode::Phong ||
+                             settings.shading == ShadingMode::Flat || settings.shading == ShadingMode::Gouraud;
+    if (usesTexture && mesh.texcoords.size() != mesh.positions.size())
+      throw CLI::ValidationError("--texture", "the model " + (o.model.empty() ? std::string("teapot") : o.model) +
+                                                  " has no texture coordinates (every face corner needs a vt)");
+    settings.texture = loadTextureFile(o.texture);
+    settings.sampler = textureSampler(o.filter, o.wrap);
+  }
   if (o.size) {
     settings.width = o.size->width;
     settings.height = o.size->height;

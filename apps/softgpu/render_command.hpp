@@ -10,6 +10,7 @@
 
 #include "cli_parsing.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
+#include "texture_source.hpp"
 
 namespace softgpu::cli {
 
@@ -23,6 +24,9 @@ struct RenderOptions {
   std::optional<Size> size;
   std::optional<vec3> eye, target, up;
   std::optional<float> fovYDegrees, zNear, zFar;
+  std::string texture;          ///< --texture: empty = none
+  TextureFilterName filter = TextureFilterName::Trilinear;
+  AddressMode wrap = AddressMode::Repeat;
   int threads = 0;
   int repeat = 0;
   bool stats = false;

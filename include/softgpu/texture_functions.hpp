@@ -7,7 +7,8 @@
 // 1D array (u, layer); 2D (u, v); 2D array (u, v, layer); 3D (u, v, w); cube a direction
 // (x, y, z); cube array (x, y, z, cube). Missing components read as 0. Implicit LOD (texture,
 // textureOffset) uses the coarse derivatives of P within each 2x2 quad; with F = float there
-// is no quad, the derivatives are 0 and the base level is read (after minLod and bias).
+// is no quad, the derivatives are 0 and the base level is read (after minLod and bias). An
+// unbound (default-constructed) SampledTexture reads 0 from every function.
 #pragma once
 
 #include <cstdint>
@@ -110,6 +111,7 @@ template <class F> struct TexelCoord {
 /// or a level out of range read (0, 0, 0, 0), as Vulkan's robust image access gives.
 template <LaneType F> vec4T<F> texelFetch(const SampledTexture& s, const TexelCoord<F>& p, const detail::IntT<F>& lod) {
   using I = detail::IntT<F>;
+  if (!s.valid()) return vec4T<F>{F(0.0f)};
   const Texture& tex = *s.texture();
   const TextureLevelTable& table = tex.levelTable();
   const auto inRange = [&](int i) {
@@ -137,6 +139,7 @@ struct TextureSize {
   int x = 0, y = 0, z = 0;
 };
 inline TextureSize textureSize(const SampledTexture& s, int lod) {
+  if (!s.valid()) return {};
   const Texture& t = *s.texture();
   if (lod < 0 || lod >= t.levels()) return {};
   switch (t.type()) {
@@ -156,6 +159,7 @@ inline TextureSize textureSize(const SampledTexture& s, int lod) {
 /// the computed LOD relative to the base level (with biases, before the clamps).
 template <TextureCoord P> vec2T<CoordLaneT<P>> textureQueryLod(const SampledTexture& s, const P& p) {
   using F = CoordLaneT<P>;
+  if (!s.valid()) return vec2T<F>{F(0.0f), F(0.0f)};
   const detail::SampleRequest<F> r =
       detail::makeRequest<F>(s, detail::widen(p), detail::LodSource::Implicit, F(0.0f), {}, {});
   const detail::LodResult<F> lod = detail::computeLod(s.sampler(), *s.texture(), detail::filterDims(s.texture()->type()), r);
@@ -171,6 +175,7 @@ namespace detail {
 template <class F>
 vec4T<F> gather(const SampledTexture& s, const vec4T<F>& p, int component, TexelOffset offset, bool compare,
                 const F& reference) {
+  if (!s.valid()) return vec4T<F>{F(0.0f)};
   SampleRequest<F> r = makeRequest<F>(s, p, LodSource::Explicit, F(0.0f), {}, {});
   r.offset = offset;
   r.compare = compare;

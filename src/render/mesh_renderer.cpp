@@ -9,13 +9,14 @@
 
 #include "shading/mesh_shaders.hpp"
 #include "softgpu/device.hpp"
+#include "softgpu/error.hpp"
 #include "softgpu/math/projection.hpp"
 
 namespace softgpu {
 
 namespace {
 
-constexpr std::array<std::pair<std::string_view, ShadingMode>, 7> kModeNames{{
+constexpr std::array<std::pair<std::string_view, ShadingMode>, 8> kModeNames{{
     {"phong", ShadingMode::Phong},
     {"gouraud", ShadingMode::Gouraud},
     {"flat", ShadingMode::Flat},
@@ -23,6 +24,7 @@ constexpr std::array<std::pair<std::string_view, ShadingMode>, 7> kModeNames{{
     {"normal", ShadingMode::Normal},
     {"depth", ShadingMode::Depth},
     {"id", ShadingMode::Id},
+    {"texture", ShadingMode::Texture},
 }};
 
 /// The draw of one shading mode: a pipeline for its shader type and the uniforms to set.
@@ -44,11 +46,16 @@ template <Shader S> class ShaderDraw final : public ModeDraw {
   Pipeline<S> pipeline_;
 };
 
-std::unique_ptr<ModeDraw> makeModeDraw(ShadingMode mode, Device& device, const PipelineState& state) {
+std::unique_ptr<ModeDraw> makeModeDraw(ShadingMode mode, bool textured, Device& device, const PipelineState& state) {
   switch (mode) {
     case ShadingMode::Phong:
-    case ShadingMode::Flat: return std::make_unique<ShaderDraw<render::PhongShader>>(device, state);
-    case ShadingMode::Gouraud: return std::make_unique<ShaderDraw<render::GouraudShader>>(device, state);
+    case ShadingMode::Flat:
+      if (textured) return std::make_unique<ShaderDraw<render::TexturedPhongShader>>(device, state);
+      return std::make_unique<ShaderDraw<render::PhongShader>>(device, state);
+    case ShadingMode::Gouraud:
+      if (textured) return std::make_unique<ShaderDraw<render::TexturedGouraudShader>>(device, state);
+      return std::make_unique<ShaderDraw<render::GouraudShader>>(device, state);
+    case ShadingMode::Texture: return std::make_unique<ShaderDraw<render::TextureShader>>(device, state);
     case ShadingMode::Unlit:
     case ShadingMode::Depth: return std::make_unique<ShaderDraw<render::UnlitShader>>(device, state);
     case ShadingMode::Normal: return std::make_unique<ShaderDraw<render::NormalShader>>(device, state);
@@ -64,7 +71,8 @@ void buildVertices(const Mesh& mesh, bool faceNormals, std::vector<render::MeshV
   if (!faceNormals) {
     vertices.resize(mesh.positions.size());
     for (std::size_t i = 0; i < vertices.size(); ++i)
-      vertices[i] = {mesh.positions[i], i < mesh.normals.size() ? mesh.normals[i] : vec3{0.0f, 0.0f, 1.0f}};
+      vertices[i] = {mesh.positions[i], i < mesh.normals.size() ? mesh.normals[i] : vec3{0.0f, 0.0f, 1.0f},
+                     i < mesh.texcoords.size() ? mesh.texcoords[i] : vec2{0.0f}};
     indices = mesh.indices;
     return;
   }
@@ -77,7 +85,8 @@ void buildVertices(const Mesh& mesh, bool faceNormals, std::vector<render::MeshV
     const float len = length(n);
     n = len > 0.0f ? n / len : vec3{0.0f, 0.0f, 1.0f};
     for (int k = 0; k < 3; ++k) {
-      vertices[t + k] = {mesh.positions[mesh.indices[t + k]], n};
+      const std::uint32_t i = mesh.indices[t + k];
+      vertices[t + k] = {mesh.positions[i], n, i < mesh.texcoords.size() ? mesh.texcoords[i] : vec2{0.0f}};
       indices[t + k] = static_cast<std::uint32_t>(t + k);
     }
   }
@@ -158,6 +167,11 @@ struct MeshRenderer::Impl {
 
   Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
       : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
+    const bool textured = s.texture && (s.shading == ShadingMode::Texture || s.shading == ShadingMode::Phong ||
+                                        s.shading == ShadingMode::Flat || s.shading == ShadingMode::Gouraud);
+    if (s.shading == ShadingMode::Texture && !s.texture) throw ApiError("MeshRenderer: texture shading needs a texture");
+    if (textured && mesh.texcoords.size() != mesh.positions.size())
+      throw ApiError("MeshRenderer: the mesh has no texture coordinates (every face corner needs a vt) for its texture");
     std::vector<render::MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
     buildVertices(mesh, s.shading == ShadingMode::Flat, vertices, indices);
@@ -168,12 +182,14 @@ struct MeshRenderer::Impl {
     PipelineState state;
     state.vertexLayout.bindings = {{0, sizeof(render::MeshVertex), InputRate::Vertex}};
     state.vertexLayout.attributes = {{0, 0, VertexFormat::Float4, offsetof(render::MeshVertex, position)},
-                                     {1, 0, VertexFormat::Float3, offsetof(render::MeshVertex, normal)}};
+                                     {1, 0, VertexFormat::Float3, offsetof(render::MeshVertex, normal)},
+                                     {2, 0, VertexFormat::Float2, offsetof(render::MeshVertex, uv)}};
     state.topology = Topology::TriangleList;
     state.cullMode = s.cull;
     state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
-    draw = makeModeDraw(s.shading, device, state);
+    draw = makeModeDraw(s.shading, textured, device, state);
     uniforms = makeUniforms(s);
+    if (textured) uniforms.albedo = SampledTexture(*s.texture, Sampler(s.sampler));
   }
 
   void render() {

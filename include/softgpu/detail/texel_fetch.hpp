@@ -68,6 +68,41 @@ IntT<F> texelByteOffset(const LevelLanes<F>& l, bool tiled, int texelSize, const
   return l.offset + slice * l.sliceStride + index * texelSize;
 }
 
+/// Formats other than RGBA8 (out of line, so the inlined common path stays small): 32-bit
+/// floats by loading them, the rest one texel at a time through the format's own decoder.
+template <class F> [[gnu::noinline]] vec4T<F> loadTexelsDecoded(Format format, const std::byte* data, const IntT<F>& offset) {
+  const auto word = [&](int i, int byte) {
+    std::int32_t w;
+    std::memcpy(&w, data + laneOf(offset, i) + byte, 4);
+    return w;
+  };
+  switch (format) {
+    case Format::R32_FLOAT:
+    case Format::D32_FLOAT: {
+      const F r = generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); });
+      return {r, F(0.0f), F(0.0f), F(1.0f)};
+    }
+    case Format::RGBA32_FLOAT:
+      return {generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 4)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 8)); }),
+              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 12)); })};
+    default: break;
+  }
+  if constexpr (kIsLanes<F>) {
+    alignas(64) std::array<float, kLaneCount> c[4];
+    for (int i = 0; i < kLaneCount; ++i) {
+      const vec4 t = decodeColor(format, data + offset[i]);
+      for (int k = 0; k < 4; ++k) c[k][i] = t[k];
+    }
+    return {F(c[0].data(), stdx::vector_aligned), F(c[1].data(), stdx::vector_aligned),
+            F(c[2].data(), stdx::vector_aligned), F(c[3].data(), stdx::vector_aligned)};
+  } else {
+    return decodeColor(format, data + offset);
+  }
+}
+
+
 /// The texels at per-lane byte offsets, decoded to linear RGBA.
 template <class F> vec4T<F> loadTexels(Format format, const std::byte* data, const IntT<F>& offset) {
   using I = IntT<F>;
@@ -89,30 +124,9 @@ template <class F> vec4T<F> loadTexels(Format format, const std::byte* data, con
       const auto channel = [&](int shift) { return generate<F>([&](int i) { return lut[(laneOf(w, i) >> shift) & 255]; }); };
       return {channel(0), channel(8), channel(16), toFloat<F>((w >> 24) & 255) * (1.0f / 255.0f)};
     }
-    case Format::R32_FLOAT:
-    case Format::D32_FLOAT: {
-      const F r = generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); });
-      return {r, F(0.0f), F(0.0f), F(1.0f)};
-    }
-    case Format::RGBA32_FLOAT:
-      return {generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 4)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 8)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 12)); })};
     default: break;
   }
-  // Other formats: one texel at a time through the format's own decoder.
-  if constexpr (kIsLanes<F>) {
-    alignas(64) std::array<float, kLaneCount> c[4];
-    for (int i = 0; i < kLaneCount; ++i) {
-      const vec4 t = decodeColor(format, data + offset[i]);
-      for (int k = 0; k < 4; ++k) c[k][i] = t[k];
-    }
-    return {F(c[0].data(), stdx::vector_aligned), F(c[1].data(), stdx::vector_aligned),
-            F(c[2].data(), stdx::vector_aligned), F(c[3].data(), stdx::vector_aligned)};
-  } else {
-    return decodeColor(format, data + offset);
-  }
+  return loadTexelsDecoded<F>(format, data, offset);
 }
 
 }  // namespace softgpu::detail

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 
 #include "softgpu/derivatives.hpp"
 #include "softgpu/detail/depth_compare.hpp"
@@ -86,7 +88,7 @@ template <class F> struct CubeFace {
 
 /// Face coordinates s, t of a cube direction and (with derivatives) their derivatives, by
 /// the spec's "Cube Map Derivative Transformation": d(s) = 0.5 (d(sc) |ma| - sc d|ma|) / ma^2.
-template <class F> void cubeToFace(SampleRequest<F>& r, bool derivatives) {
+template <class F> [[gnu::noinline]] void cubeToFace(SampleRequest<F>& r, bool derivatives) {
   const CubeFace<F> f(r.coord);
   const vec3T<F> m = f.apply(r.coord);
   const F absMa = abs(m.z);
@@ -120,8 +122,23 @@ template <class F> F safeClamp(const F& v, float lo, float hi) {
   return select(r <= F(hi), r, F(hi));
 }
 
+/// log2 in SIMD (the library's std::log2 of a Lanes is one call per lane): the exponent from
+/// the bits, and log of the mantissa m in [sqrt(1/2), sqrt(2)) by the atanh series
+/// 2 (s + s^3/3 + ... + s^9/9), s = (m - 1) / (m + 1), |s| < 0.172: error below 1e-8.
+/// 0 and denormals give -inf-like values (< -126), inf and NaN pass through.
 template <class F> F log2Lanes(const F& v) {
-  return generate<F>([&](int i) { return std::log2(laneOf(v, i)); });
+  using I = IntT<F>;
+  const I bits = std::bit_cast<I>(v);
+  F m = std::bit_cast<F>((bits & 0x007FFFFF) | 0x3F800000);  // [1, 2)
+  F e = toFloat<F>(((bits >> 23) & 255) - 127);
+  const Mask<F> high = m > F(1.41421356f);
+  m = select(high, m * F(0.5f), m);
+  e = select(high, e + F(1.0f), e);
+  const F s = (m - F(1.0f)) / (m + F(1.0f)), s2 = s * s;
+  const F series = s * (F(2.0f) + s2 * (F(2.0f / 3.0f) + s2 * (F(0.4f) + s2 * (F(2.0f / 7.0f) + s2 * F(2.0f / 9.0f)))));
+  F r = e + series * F(1.44269504f);
+  r = select(v > F(1.17549435e-38f), r, F(-std::numeric_limits<float>::infinity()));
+  return select(v < F(std::numeric_limits<float>::infinity()), r, v);  // inf stays inf, NaN stays NaN
 }
 
 template <class F>
@@ -231,6 +248,10 @@ vec4T<F> filterLevel(const SampledTexture& st, const LevelLanes<F>& level, const
   return select(linear, sum, first);
 }
 
+template <class F, int Dims>
+vec4T<F> sampleProbes(const SampledTexture& st, const LevelLanes<F>& level, const SampleRequest<F>& r,
+                      const LodResult<F>& lod, const Mask<F>& linear, float maxProbes);
+
 /// One level with N anisotropic probes spread along the major axis: the mean of the probes at
 /// u + (i / (N + 1) - 1/2) du, i = 1..N (Vulkan "Texel Anisotropic Filtering").
 template <class F, int Dims>
@@ -245,6 +266,17 @@ vec4T<F> sampleLevel(const SampledTexture& st, const IntT<F>& levelIndex, const 
   };
   const float maxProbes = maxLane(lod.probes);
   if (!(maxProbes > 1.0f)) return filterLevel<F, Dims>(st, level, toTexels(r.coord), r.layer, linear, r);
+  return sampleProbes<F, Dims>(st, level, r, lod, linear, maxProbes);
+}
+
+template <class F, int Dims>
+[[gnu::noinline]] vec4T<F> sampleProbes(const SampledTexture& st, const LevelLanes<F>& level, const SampleRequest<F>& r,
+                                        const LodResult<F>& lod, const Mask<F>& linear, float maxProbes) {
+  const bool unnormalized = st.sampler().unnormalizedCoordinates;
+  const auto toTexels = [&](const vec3T<F>& c) {
+    if (unnormalized) return c;
+    return vec3T<F>{c.x * level.width, c.y * level.height, c.z * level.depth};
+  };
   vec4T<F> sum{F(0.0f)};
   const F invN = F(1.0f) / lod.probes, step = F(1.0f) / (lod.probes + F(1.0f));
   const int count = static_cast<int>(std::min(maxProbes, Sampler::kMaxAnisotropy));
@@ -293,8 +325,9 @@ template <class F> F arrayLayer(const F& a, int layers) {
 template <class F>
 SampleRequest<F> makeRequest(const SampledTexture& st, const vec4T<F>& p, LodSource source, const F& lodOrBias,
                              const vec4T<F>& dPdx, const vec4T<F>& dPdy) {
-  const Texture& tex = *st.texture();
   SampleRequest<F> r;
+  if (!st.valid()) return r;
+  const Texture& tex = *st.texture();
   r.lodSource = source;
   r.lodOrBias = lodOrBias;
   vec4T<F> gx = dPdx, gy = dPdy;
@@ -326,11 +359,21 @@ SampleRequest<F> makeRequest(const SampledTexture& st, const vec4T<F>& p, LodSou
   return r;
 }
 
+// The fragment kernel is [[gnu::flatten]]: everything a shader calls is inlined into it
+// unless marked noinline. The rare paths (1D, 3D, cube faces, anisotropy, other formats) are
+// kept out of line so that the common 2D path stays small and fast to compile.
+template <class F, int Dims>
+[[gnu::noinline]] vec4T<F> sampleWithLodOutOfLine(const SampledTexture& st, const SampleRequest<F>& r,
+                                                  const LodResult<F>& lod) {
+  return sampleWithLod<F, Dims>(st, r, lod);
+}
+
 template <class F> vec4T<F> sample(const SampledTexture& st, const SampleRequest<F>& r) {
+  if (!st.valid()) return vec4T<F>{F(0.0f)};  // an unbound texture reads 0, never a null texture
   const LodResult<F> lod = computeLod(st.sampler(), *st.texture(), filterDims(st.texture()->type()), r);
   switch (filterDims(st.texture()->type())) {
-    case 1: return sampleWithLod<F, 1>(st, r, lod);
-    case 3: return sampleWithLod<F, 3>(st, r, lod);
+    case 1: return sampleWithLodOutOfLine<F, 1>(st, r, lod);
+    case 3: return sampleWithLodOutOfLine<F, 3>(st, r, lod);
     default: return sampleWithLod<F, 2>(st, r, lod);
   }
 }

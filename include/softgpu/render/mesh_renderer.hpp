@@ -9,6 +9,7 @@
 #include "softgpu/image.hpp"
 #include "softgpu/math.hpp"
 #include "softgpu/pipeline_state.hpp"
+#include "softgpu/sampler.hpp"
 #include "softgpu/scene/mesh.hpp"
 #include "softgpu/statistics.hpp"
 
@@ -16,7 +17,7 @@ namespace softgpu {
 
 class Device;
 
-enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id };
+enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id, Texture };
 
 /// Parses "phong", "gouraud", ... ; std::nullopt for an unknown name.
 std::optional<ShadingMode> parseShadingMode(std::string_view name);
@@ -47,6 +48,12 @@ struct MeshRenderSettings {
   vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
   /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
   bool clipSpace = false;
+  /// The base color texture (texel row 0 = t = 0, so OBJ v = 0 is row 0): the texture mode
+  /// shows it alone; phong and gouraud multiply the material color by it. The mesh needs
+  /// texture coordinates then. Null: no texture (the texture mode then fails).
+  std::shared_ptr<const Texture> texture;
+  /// How the texture is sampled (default: trilinear, repeat).
+  SamplerState sampler = SamplerState::preset(Filter::Linear, true, 1.0f, AddressMode::Repeat);
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.
@@ -60,6 +67,8 @@ class MeshRenderer {
   /// Renders one frame and waits for it.
   void renderFrame();
 
+  /// Throws ApiError when the texture mode has no texture, or a texture is given for a mesh
+  /// without texture coordinates.
   /// The last frame as RGBA8 UNORM (values written as the shading computes them, as
   /// llvmpipe's reference does; id mode holds the 24-bit id in RGB), row 0 = top.
   const Image& color() const;

@@ -3,14 +3,17 @@
 #pragma once
 
 #include "lighting.hpp"
+#include "softgpu/sampler.hpp"
 #include "softgpu/shader.hpp"
+#include "softgpu/texture_functions.hpp"
 
 namespace softgpu::render {
 
-/// Vertex attributes of a mesh vertex: location 0 position (x, y, z, w), 1 normal.
+/// Vertex attributes of a mesh vertex: location 0 position (x, y, z, w), 1 normal, 2 uv.
 struct MeshVertex {
   vec4 position;
   vec3 normal;
+  vec2 uv;
 };
 
 struct MeshUniforms {
@@ -19,6 +22,7 @@ struct MeshUniforms {
   mat3 normalMatrix;   ///< object -> view space for normals
   vec3 color{1.0f};
   vec3 lightDir{0.0f, 0.0f, 1.0f};  ///< unit, view space, towards the light
+  SampledTexture albedo;           ///< the textured modes' base color
 };
 
 /// Shared vertex work: clip position from the MVP.
@@ -67,6 +71,69 @@ struct GouraudShader {
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const vec3T<F>& c = in.frontFacing ? in.varyings.front : in.varyings.back;
     out.color[0] = {c.x, c.y, c.z, F(1.0f)};
+  }
+};
+
+/// Phong with the material color multiplied by the texture (GL's modulate).
+struct TexturedPhongShader {
+  template <class F> struct Varyings {
+    vec3T<F> normal;
+    vec3T<F> viewPosition;
+    vec2T<F> uv;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    const vec4 p = in.attribute(0);
+    return {u.normalMatrix * in.attribute3(1), (u.modelView * p).xyz(), in.attribute2(2)};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    vec3T<F> n = normalize(in.varyings.normal);
+    if (!in.frontFacing) n = -n;
+    const vec3T<F> v = -normalize(in.varyings.viewPosition);
+    const F c = blinnPhong(n, vec3T<F>(u.lightDir), v);
+    const vec4T<F> t = texture(u.albedo, in.varyings.uv);
+    out.color[0] = {c * u.color.x * t.x, c * u.color.y * t.y, c * u.color.z * t.z, F(1.0f)};
+  }
+};
+
+/// Gouraud lighting times the texture, sampled per pixel.
+struct TexturedGouraudShader {
+  template <class F> struct Varyings {
+    vec3T<F> front;
+    vec3T<F> back;
+    vec2T<F> uv;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    const vec3 n = normalize(u.normalMatrix * in.attribute3(1));
+    const vec3 v = -normalize((u.modelView * in.attribute(0)).xyz());
+    return {u.color * blinnPhong(n, u.lightDir, v), u.color * blinnPhong(-n, u.lightDir, v), in.attribute2(2)};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const vec3T<F>& c = in.frontFacing ? in.varyings.front : in.varyings.back;
+    const vec4T<F> t = texture(u.albedo, in.varyings.uv);
+    out.color[0] = {c.x * t.x, c.y * t.y, c.z * t.z, F(1.0f)};
+  }
+};
+
+/// The texture alone, no lighting: lpref's `--shading texture` (rgb of texture(tex, uv), alpha 1).
+struct TextureShader {
+  template <class F> struct Varyings {
+    vec2T<F> uv;
+  };
+  MeshUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    clip = transformPosition(u, in);
+    return {in.attribute2(2)};
+  }
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const vec4T<F> t = texture(u.albedo, in.varyings.uv);
+    out.color[0] = {t.x, t.y, t.z, F(1.0f)};
   }
 };
 
