@@ -3,6 +3,8 @@
 // the global operator new for this test binary.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -42,10 +44,15 @@ long allocationsDuring(MeshRenderer& renderer, int frames) {
 
 TEST(PipelineAllocation, SteadyStateFramesDoNotAllocate) {
   for (const int threads : {1, 2}) {
-    for (const ShadingMode mode : {ShadingMode::Phong, ShadingMode::Id, ShadingMode::Gouraud}) {
+    for (const ShadingMode mode : {ShadingMode::Phong, ShadingMode::Id, ShadingMode::Gouraud, ShadingMode::Texture}) {
       Device device(DeviceOptions{.threads = threads});
       const Mesh mesh = makeTeapot(8);
       MeshRenderSettings settings;
+      if (mode == ShadingMode::Texture) {  // trilinear sampling of a mipmapped texture
+        auto texture = std::make_shared<Texture>(TextureDesc{.width = 64, .height = 64, .levels = 0});
+        texture->generateMipmaps();
+        settings.texture = texture;
+      }
       settings.width = 320;
       settings.height = 200;
       settings.shading = mode;
