@@ -342,3 +342,20 @@ TEST(TextureFilter, CubeFaceSelectionAndFaceCoordinates) {
 
 }  // namespace
 }  // namespace softgpu
+
+namespace softgpu {
+namespace {
+
+TEST(TextureFilter, AnUnboundSampledTextureReadsZero) {
+  const SampledTexture unbound;
+  EXPECT_FALSE(unbound.valid());
+  EXPECT_EQ(texture(unbound, vec2{0.5f, 0.5f}).w, 0.0f);
+  EXPECT_EQ(texelFetch<float>(unbound, {0, 0, 0}, 0).x, 0.0f);
+  EXPECT_EQ(textureSize(unbound, 0).x, 0);
+  EXPECT_EQ(textureGather(unbound, vec2{0.5f, 0.5f}).x, 0.0f);
+  const vec4T<Lanes> lanes = texture(unbound, vec2T<Lanes>{Lanes(0.5f), Lanes(0.5f)});
+  EXPECT_EQ(stdx::reduce(lanes.w), 0.0f);
+}
+
+}  // namespace
+}  // namespace softgpu
