@@ -2,7 +2,8 @@
 # Builds the unit tests with sanitizers and runs them:
 #   address,undefined: every unit test (softgpu_tests);
 #   thread: the tests that render with several worker threads (PipelineApi.Thread*, which
-#           compares 1, 2, 3 and 8 threads, and PipelineAllocation, which renders with 2).
+#           compares 1, 2, 3 and 8 threads, PipelineAllocation, which renders with 2, and
+#           PipelineHiddenSurface, which renders with 1 to 3).
 # The llvmpipe oracle and CLI tests run in scripts/test.sh only: OSMesa's own allocations
 # are not ours to check, and the CLI tests exercise the same library code.
 # Usage: scripts/sanitize.sh [address|thread]...   (default: both)
@@ -14,7 +15,7 @@ kinds=("$@")
 for kind in "${kinds[@]}"; do
   case "$kind" in
     address) flags="address,undefined"; filter="*" ;;
-    thread) flags="thread"; filter="PipelineApi.Thread*:PipelineAllocation.*" ;;
+    thread) flags="thread"; filter="PipelineApi.Thread*:PipelineAllocation.*:PipelineHiddenSurface.*" ;;
     *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
   esac
   build="$root/build/sanitize-$kind"

@@ -9,6 +9,7 @@
 #include "softgpu/image.hpp"
 #include "softgpu/math.hpp"
 #include "softgpu/pipeline_state.hpp"
+#include "softgpu/sampler.hpp"
 #include "softgpu/scene/mesh.hpp"
 #include "softgpu/statistics.hpp"
 
@@ -16,7 +17,7 @@ namespace softgpu {
 
 class Device;
 
-enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id };
+enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id, Texture };
 
 /// How triangles combine with what is drawn before them (lpref's --blend): off writes,
 /// alpha is "over" (src_alpha, one_minus_src_alpha), additive is one, one; both add.
@@ -60,6 +61,12 @@ struct MeshRenderSettings {
   /// blend). Depth mode's preview comes from the depth buffer, so blending leaves it alone.
   BlendMode blend = BlendMode::Off;
   float opacity = 1.0f;
+  /// The base color texture (texel row 0 = t = 0, so OBJ v = 0 is row 0): the texture mode
+  /// shows it alone; phong and gouraud multiply the material color by it. The mesh needs
+  /// texture coordinates then. Null: no texture (the texture mode then fails).
+  std::shared_ptr<const Texture> texture;
+  /// How the texture is sampled (default: trilinear, repeat).
+  SamplerState sampler = SamplerState::preset(Filter::Linear, true, 1.0f, AddressMode::Repeat);
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.
@@ -73,6 +80,8 @@ class MeshRenderer {
   /// Renders one frame and waits for it.
   void renderFrame();
 
+  /// Throws ApiError when the texture mode has no texture, or a texture is given for a mesh
+  /// without texture coordinates.
   /// The last frame as RGBA8 UNORM (values written as the shading computes them, as
   /// llvmpipe's reference does; id mode holds the 24-bit id in RGB), row 0 = top.
   const Image& color() const;
