@@ -36,7 +36,12 @@ struct RenderTarget {
 struct ClearValues {
   std::array<std::optional<vec4>, kMaxColorAttachments> color{};
   std::optional<float> depth;
+  /// The stencil aspect of a depth/stencil attachment (its low 8 bits; VkClearDepthStencilValue).
+  std::optional<std::uint32_t> stencil;
 };
+
+/// Which faces' state a dynamic stencil command sets (VkStencilFaceFlags).
+enum class StencilFace : std::uint8_t { Front = 1, Back = 2, FrontAndBack = 3 };
 
 namespace command {
 struct BeginRendering {
@@ -60,6 +65,10 @@ struct BindIndexBuffer {
   IndexType type;
   std::size_t offset;
 };
+struct SetStencilReference {
+  StencilFace faces;
+  std::uint32_t reference;
+};
 struct Draw {
   bool indexed;
   std::uint32_t count;  ///< vertices, or indices when indexed
@@ -72,7 +81,7 @@ struct Draw {
 
 using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
                              command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
-                             command::Draw>;
+                             command::Draw, command::SetStencilReference>;
 
 class CommandBuffer {
  public:
@@ -87,6 +96,10 @@ class CommandBuffer {
   }
   void bindVertexBuffer(std::uint32_t binding, const Buffer& buffer, std::size_t offset = 0);
   void bindIndexBuffer(const Buffer& buffer, IndexType type, std::size_t offset = 0);
+  /// vkCmdSetStencilReference: the stencil reference of the given faces for the draws that
+  /// follow, used by pipelines whose StencilState::dynamicReference is set (others keep their
+  /// own). Like Vulkan dynamic state it lasts until set again, across pipelines and passes.
+  void setStencilReference(StencilFace faces, std::uint32_t reference);
   /// Records a draw and returns its index among this buffer's draws (for statistics).
   std::uint32_t draw(std::uint32_t vertexCount, std::uint32_t instanceCount = 1, std::uint32_t firstVertex = 0,
                      std::uint32_t firstInstance = 0);
@@ -105,6 +118,7 @@ class CommandBuffer {
   detail::ObjectArena uniforms_;
   bool inRendering_ = false;
   bool indexBound_ = false;
+  std::uint8_t stencilReferenceSet_ = 0;  ///< StencilFace bits set so far
   const PipelineBase* boundPipeline_ = nullptr;
   std::type_index boundShaderType_ = typeid(void);
   std::uint32_t drawCount_ = 0;

@@ -33,11 +33,19 @@ class Image {
 
   /// Fills every texel: color formats take linear RGBA, depth formats take color.x as depth.
   void clear(const vec4& value);
+  /// Depth formats: sets the depth of every texel (a stencil aspect keeps its values).
   void clearDepth(float depth);
+  /// Formats with stencil (hasStencil): sets the stencil of every texel to the low 8 bits of
+  /// `stencil`, keeping depth. Other formats throw ApiError.
+  void clearStencil(std::uint32_t stencil);
 
   /// Readback helpers (row 0 = top).
   vec4 readColor(int x, int y) const;
   float readDepth(int x, int y) const;
+  /// The stencil value at (x, y); formats without stencil throw ApiError.
+  std::uint8_t readStencil(int x, int y) const;
+  /// Every stencil value, row 0 = top; formats without stencil throw ApiError.
+  std::vector<std::uint8_t> readStencils() const;
   /// The image as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes, float
   /// formats are clamped to [0, 1] and rounded).
   std::vector<std::uint8_t> readRGBA8() const;

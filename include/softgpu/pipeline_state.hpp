@@ -68,6 +68,53 @@ struct DepthState {
   CompareOp compareOp = CompareOp::Less;
 };
 
+/// What the stencil test does to the stored value (Vulkan "Stencil Test", VkStencilOp).
+enum class StencilOp : std::uint8_t {
+  Keep, Zero, Replace, IncrementAndClamp, DecrementAndClamp, Invert, IncrementAndWrap, DecrementAndWrap
+};
+
+/// One face's stencil state (VkStencilOpState). The test compares (reference & compareMask)
+/// `compareOp` (stored & compareMask), the reference on the left; the op chosen by the
+/// outcome updates the bits of writeMask. Stencil is 8 bits: higher bits are ignored.
+struct StencilOpState {
+  StencilOp failOp = StencilOp::Keep;       ///< the stencil test failed
+  StencilOp passOp = StencilOp::Keep;       ///< both tests passed
+  StencilOp depthFailOp = StencilOp::Keep;  ///< the stencil test passed, the depth test failed
+  CompareOp compareOp = CompareOp::Always;
+  std::uint32_t compareMask = 0xff;
+  std::uint32_t writeMask = 0xff;
+  std::uint32_t reference = 0;
+};
+
+/// The stencil test (Vulkan "Stencil Test"): front faces use `front`; back-facing triangles `back`;
+/// lines and points count as front-facing. Without a stencil aspect in the depth attachment
+/// the test passes and nothing is written.
+struct StencilState {
+  bool testEnable = false;
+  StencilOpState front, back;
+  /// VK_DYNAMIC_STATE_STENCIL_REFERENCE: the references come from
+  /// CommandBuffer::setStencilReference instead of front.reference and back.reference.
+  bool dynamicReference = false;
+};
+
+/// The depth bounds test (Vulkan "Depth Bounds Test"): fragments whose *stored* depth lies outside
+/// [minDepthBounds, maxDepthBounds] are discarded (before the stencil test, no updates).
+struct DepthBoundsState {
+  bool testEnable = false;
+  float minDepthBounds = 0.0f, maxDepthBounds = 1.0f;
+};
+
+/// Depth bias of triangles (Vulkan "Depth Bias"): o = m * slopeFactor +
+/// r * constantFactor, with m the triangle's maximum depth slope and r the depth format's
+/// minimum resolvable difference, then clamped by `clamp` (0 or NaN: no clamp; > 0: at
+/// most clamp; < 0: at least clamp). Lines and points are not biased.
+struct DepthBiasState {
+  bool enable = false;
+  float constantFactor = 0.0f;
+  float clamp = 0.0f;
+  float slopeFactor = 0.0f;
+};
+
 /// Per-channel color write mask bits.
 enum ColorComponent : std::uint8_t { R = 1, G = 2, B = 4, A = 8, RGBA = 15 };
 
@@ -84,6 +131,12 @@ struct PipelineState {
   /// Side of the square drawn for each point, in pixels.
   float pointSize = 1.0f;
   DepthState depth;
+  DepthBoundsState depthBounds;
+  StencilState stencil;
+  DepthBiasState depthBias;
+  /// Vulkan depthClampEnable: primitives are not clipped against near and far; fragment
+  /// depth is clamped to the viewport's [minDepth, maxDepth] instead.
+  bool depthClampEnable = false;
   std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
 };
 

@@ -1,6 +1,8 @@
 // Checks a PipelineState when a pipeline is created, so that errors name the bad field at
 // creation rather than surfacing as wrong pixels in a draw.
 #include <cmath>
+#include <functional>
+#include <utility>
 #include <string>
 
 #include "softgpu/error.hpp"
@@ -23,8 +25,40 @@ std::uint32_t vertexFormatSize(VertexFormat f) {
   throw ApiError("vertexFormatSize: unknown vertex format");
 }
 
+namespace {
+bool validCompareOp(CompareOp op) { return static_cast<unsigned>(op) <= static_cast<unsigned>(CompareOp::Always); }
+bool validStencilOp(StencilOp op) {
+  return static_cast<unsigned>(op) <= static_cast<unsigned>(StencilOp::DecrementAndWrap);
+}
+
+/// The depth/stencil and depth-bias fields (Vulkan's valid usage of
+/// VkPipelineDepthStencilStateCreateInfo and VkPipelineRasterizationStateCreateInfo).
+void validateDepthStencil(const PipelineState& s, const std::function<void(const std::string&)>& fail) {
+  if (!validCompareOp(s.depth.compareOp))
+    fail("depth.compareOp " + std::to_string(static_cast<unsigned>(s.depth.compareOp)) + " is not a CompareOp");
+  for (int f = 0; f < 2; ++f) {
+    const StencilOpState& face = f == 0 ? s.stencil.front : s.stencil.back;
+    const std::string name = f == 0 ? "stencil.front." : "stencil.back.";
+    if (!validCompareOp(face.compareOp))
+      fail(name + "compareOp " + std::to_string(static_cast<unsigned>(face.compareOp)) + " is not a CompareOp");
+    const std::pair<const char*, StencilOp> ops[] = {
+        {"failOp", face.failOp}, {"passOp", face.passOp}, {"depthFailOp", face.depthFailOp}};
+    for (const auto& [field, op] : ops)
+      if (!validStencilOp(op))
+        fail(name + field + " " + std::to_string(static_cast<unsigned>(op)) + " is not a StencilOp");
+  }
+  const DepthBoundsState& b = s.depthBounds;
+  if (!(b.minDepthBounds >= 0.0f && b.minDepthBounds <= 1.0f && b.maxDepthBounds >= 0.0f && b.maxDepthBounds <= 1.0f))
+    fail("depthBounds.minDepthBounds and maxDepthBounds must lie in [0, 1]");
+  const DepthBiasState& bias = s.depthBias;
+  if (!std::isfinite(bias.constantFactor) || !std::isfinite(bias.slopeFactor) || std::isinf(bias.clamp))
+    fail("depthBias factors must be finite (clamp may be NaN or 0 for no clamp)");
+}
+}  // namespace
+
 void PipelineBase::validate(const PipelineState& s) {
   const auto fail = [](const std::string& what) { throw ApiError("createPipeline: " + what); };
+  validateDepthStencil(s, fail);
   for (const VertexBinding& b : s.vertexLayout.bindings)
     if (b.binding >= kMaxVertexBindings) fail("vertex binding " + std::to_string(b.binding) + " is out of range");
   for (const VertexAttribute& a : s.vertexLayout.attributes) {

@@ -2,6 +2,7 @@
 #include "softgpu/format.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -17,11 +18,16 @@ std::size_t bytesPerTexel(Format f) {
     case Format::D32_FLOAT: return 4;
     case Format::RGBA32_FLOAT: return 16;
     case Format::D16_UNORM: return 2;
+    case Format::D24_UNORM_S8_UINT: return 4;
+    case Format::D32_FLOAT_S8_UINT: return 8;
   }
   throw ApiError("bytesPerTexel: unknown format");
 }
 
-bool isDepthFormat(Format f) { return f == Format::D32_FLOAT || f == Format::D16_UNORM; }
+bool isDepthFormat(Format f) {
+  return f == Format::D32_FLOAT || f == Format::D16_UNORM || hasStencil(f);
+}
+bool hasStencil(Format f) { return f == Format::D24_UNORM_S8_UINT || f == Format::D32_FLOAT_S8_UINT; }
 
 std::string_view formatName(Format f) {
   switch (f) {
@@ -31,6 +37,8 @@ std::string_view formatName(Format f) {
     case Format::RGBA32_FLOAT: return "RGBA32_FLOAT";
     case Format::D32_FLOAT: return "D32_FLOAT";
     case Format::D16_UNORM: return "D16_UNORM";
+    case Format::D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
+    case Format::D32_FLOAT_S8_UINT: return "D32_FLOAT_S8_UINT";
   }
   return "unknown";
 }
@@ -49,11 +57,6 @@ std::uint8_t toUnorm8(float v) {
   if (!(v > 0.0f)) return 0;
   if (v >= 1.0f) return 255;
   return static_cast<std::uint8_t>(std::lrint(v * 255.0f));
-}
-std::uint16_t toUnorm16(float v) {
-  if (!(v > 0.0f)) return 0;
-  if (v >= 1.0f) return 65535;
-  return static_cast<std::uint16_t>(std::lrint(v * 65535.0f));
 }
 }  // namespace
 
@@ -74,7 +77,9 @@ void encodeColor(Format f, const vec4& c, std::byte* dst) {
     case Format::R32_FLOAT: std::memcpy(dst, &c.x, 4); return;
     case Format::RGBA32_FLOAT: std::memcpy(dst, &c, 16); return;
     case Format::D32_FLOAT:
-    case Format::D16_UNORM: encodeDepth(f, c.x, dst); return;
+    case Format::D16_UNORM:
+    case Format::D24_UNORM_S8_UINT:
+    case Format::D32_FLOAT_S8_UINT: encodeDepth(f, c.x, dst); return;
   }
 }
 
@@ -99,29 +104,75 @@ vec4 decodeColor(Format f, const std::byte* src) {
       return v;
     }
     case Format::D32_FLOAT:
-    case Format::D16_UNORM: return {decodeDepth(f, src), 0.0f, 0.0f, 1.0f};
+    case Format::D16_UNORM:
+    case Format::D24_UNORM_S8_UINT:
+    case Format::D32_FLOAT_S8_UINT: return {decodeDepth(f, src), 0.0f, 0.0f, 1.0f};
   }
   return {};
 }
 
+// Depth and stencil texels (layouts in format.hpp). UNORM depth rounds the exact product
+// d * (2^n - 1) (a float times a 24-bit integer is exact in double), as the backend's lanes do.
+namespace {
+std::uint32_t depthToUnorm(float depth, double maxValue) {
+  if (!(depth > 0.0f)) return 0;
+  if (depth >= 1.0f) return static_cast<std::uint32_t>(maxValue);
+  return static_cast<std::uint32_t>(std::nearbyint(static_cast<double>(depth) * maxValue));
+}
+constexpr double kUnorm16Max = 65535.0, kUnorm24Max = 16777215.0;
+constexpr std::uint32_t kDepth24Bits = 0x00ffffffu;
+// Texels are little-endian words (the D24S8 stencil is byte 3).
+static_assert(std::endian::native == std::endian::little);
+}  // namespace
+
 void encodeDepth(Format f, float depth, std::byte* dst) {
-  if (f == Format::D16_UNORM) {
-    const std::uint16_t v = toUnorm16(depth);
-    std::memcpy(dst, &v, 2);
-  } else {
-    std::memcpy(dst, &depth, 4);
+  switch (f) {
+    case Format::D16_UNORM: {
+      const auto v = static_cast<std::uint16_t>(depthToUnorm(depth, kUnorm16Max));
+      std::memcpy(dst, &v, 2);
+      return;
+    }
+    case Format::D24_UNORM_S8_UINT: {
+      std::uint32_t texel;
+      std::memcpy(&texel, dst, 4);
+      texel = (texel & ~kDepth24Bits) | depthToUnorm(depth, kUnorm24Max);
+      std::memcpy(dst, &texel, 4);
+      return;
+    }
+    default: std::memcpy(dst, &depth, 4); return;  // D32_FLOAT, D32_FLOAT_S8_UINT
   }
 }
 
 float decodeDepth(Format f, const std::byte* src) {
-  if (f == Format::D16_UNORM) {
-    std::uint16_t v;
-    std::memcpy(&v, src, 2);
-    return v / 65535.0f;
+  switch (f) {
+    case Format::D16_UNORM: {
+      std::uint16_t v;
+      std::memcpy(&v, src, 2);
+      return v / 65535.0f;
+    }
+    case Format::D24_UNORM_S8_UINT: {
+      std::uint32_t texel;
+      std::memcpy(&texel, src, 4);
+      return static_cast<float>(texel & kDepth24Bits) / 16777215.0f;
+    }
+    default: {
+      float d;
+      std::memcpy(&d, src, 4);
+      return d;
+    }
   }
-  float d;
-  std::memcpy(&d, src, 4);
-  return d;
+}
+
+void encodeStencil(Format f, std::uint8_t stencil, std::byte* dst) {
+  if (f == Format::D24_UNORM_S8_UINT) std::memcpy(dst + 3, &stencil, 1);  // bits 24..31, little endian
+  if (f == Format::D32_FLOAT_S8_UINT) std::memcpy(dst + 4, &stencil, 1);
+}
+
+std::uint8_t decodeStencil(Format f, const std::byte* src) {
+  std::uint8_t s = 0;
+  if (f == Format::D24_UNORM_S8_UINT) std::memcpy(&s, src + 3, 1);
+  if (f == Format::D32_FLOAT_S8_UINT) std::memcpy(&s, src + 4, 1);
+  return s;
 }
 
 }  // namespace softgpu

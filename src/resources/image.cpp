@@ -21,13 +21,44 @@ Image::Image(Format format, int width, int height) : format_(format), width_(wid
 
 void Image::clear(const vec4& value) {
   if (data_.empty()) return;
+  if (isDepthFormat(format_)) return clearDepth(value.x);
   std::byte texel[16];
   encodeColor(format_, value, texel);
   const std::size_t size = pitch_ * height_;
   for (std::size_t i = 0; i < size; i += texelSize_) std::memcpy(data_.data() + i, texel, texelSize_);
 }
 
-void Image::clearDepth(float depth) { clear({depth, 0.0f, 0.0f, 1.0f}); }
+void Image::clearDepth(float depth) {
+  if (!isDepthFormat(format_)) throw ApiError("clearDepth: " + std::string(formatName(format_)) + " is not a depth format");
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) encodeDepth(format_, depth, texel(x, y));
+}
+
+namespace {
+void requireStencil(Format f, const char* what) {
+  if (!hasStencil(f)) throw ApiError(std::string(what) + ": " + std::string(formatName(f)) + " has no stencil");
+}
+}  // namespace
+
+void Image::clearStencil(std::uint32_t stencil) {
+  requireStencil(format_, "clearStencil");
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) encodeStencil(format_, static_cast<std::uint8_t>(stencil), texel(x, y));
+}
+
+std::uint8_t Image::readStencil(int x, int y) const {
+  requireStencil(format_, "readStencil");
+  return decodeStencil(format_, texel(x, y));
+}
+
+std::vector<std::uint8_t> Image::readStencils() const {
+  requireStencil(format_, "readStencils");
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_);
+  std::size_t i = 0;
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) out[i++] = decodeStencil(format_, texel(x, y));
+  return out;
+}
 
 vec4 Image::readColor(int x, int y) const { return decodeColor(format_, texel(x, y)); }
 float Image::readDepth(int x, int y) const { return decodeDepth(format_, texel(x, y)); }

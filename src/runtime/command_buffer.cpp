@@ -36,9 +36,22 @@ void CommandBuffer::bindIndexBuffer(const Buffer& buffer, IndexType type, std::s
   commands_.push_back(command::BindIndexBuffer{&buffer, type, offset});
 }
 
+void CommandBuffer::setStencilReference(StencilFace faces, std::uint32_t reference) {
+  const auto bits = static_cast<std::uint8_t>(faces);
+  if (bits < 1 || bits > 3)
+    throw ApiError("setStencilReference: faces " + std::to_string(bits) + " is not Front, Back or FrontAndBack");
+  stencilReferenceSet_ |= bits;
+  commands_.push_back(command::SetStencilReference{faces, reference});
+}
+
 void CommandBuffer::requireDrawable(const char* what) const {
   if (!inRendering_) throw ApiError(std::string(what) + ": called outside beginRendering/endRendering");
   if (boundPipeline_ == nullptr) throw ApiError(std::string(what) + ": no pipeline is bound");
+  // Vulkan requires dynamic state to be set before a draw that uses it.
+  const StencilState& stencil = boundPipeline_->state().stencil;
+  if (stencil.testEnable && stencil.dynamicReference && stencilReferenceSet_ != 3)
+    throw ApiError(std::string(what) + ": the bound pipeline's stencil reference is dynamic, but "
+                   "setStencilReference has not set it for both faces");
 }
 
 std::uint32_t CommandBuffer::draw(std::uint32_t vertexCount, std::uint32_t instanceCount, std::uint32_t firstVertex,
@@ -61,6 +74,7 @@ void CommandBuffer::reset() {
   uniforms_.reset();
   inRendering_ = false;
   indexBound_ = false;
+  stencilReferenceSet_ = 0;
   boundPipeline_ = nullptr;
   boundShaderType_ = typeid(void);
   drawCount_ = 0;

@@ -72,6 +72,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
   IndexSource indices;
   int width = 0, height = 0;
   std::uint32_t drawIndex = 0;
+  std::uint32_t dynamicStencilReference[2] = {0, 0};  // front, back
 
   for (const Command& c : commands.commands()) {
     if (const auto* begin = std::get_if<command::BeginRendering>(&c)) {
@@ -92,12 +93,20 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       streams[vb->binding] = {vb->buffer->data() + vb->offset, vb->buffer->size() - vb->offset};
     } else if (const auto* ib = std::get_if<command::BindIndexBuffer>(&c)) {
       indices = {ib->buffer->data() + ib->offset, ib->buffer->size() - ib->offset, ib->type};
+    } else if (const auto* ref = std::get_if<command::SetStencilReference>(&c)) {
+      if (static_cast<int>(ref->faces) & static_cast<int>(StencilFace::Front)) dynamicStencilReference[0] = ref->reference;
+      if (static_cast<int>(ref->faces) & static_cast<int>(StencilFace::Back)) dynamicStencilReference[1] = ref->reference;
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
       auto* context = new (arena_.allocate<DrawContext>()) DrawContext;
       context->state = &pipeline->state();
       context->kernels = &pipeline->kernels();
       context->shader = uniforms;
       context->drawIndex = drawIndex;
+      const StencilState& stencil = pipeline->state().stencil;
+      context->stencilReference[0] = stencil.dynamicReference ? dynamicStencilReference[0] : stencil.front.reference;
+      context->stencilReference[1] = stencil.dynamicReference ? dynamicStencilReference[1] : stencil.back.reference;
+      context->hasDepthAttachment = pass->target.depth != nullptr;
+      if (pass->target.depth) context->depthFormat = pass->target.depth->format();
       DrawInput input;
       input.draw = context;
       input.fetch.layout = &pipeline->state().vertexLayout;

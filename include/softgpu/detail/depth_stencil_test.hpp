@@ -1,5 +1,9 @@
-// The depth test of a batch's live lanes against the depth attachment (Vulkan 28.9
-// "Depth Test"), with the depth write of the lanes that pass.
+// The per-fragment tests against the depth/stencil attachment, in Vulkan's order: depth
+// bounds ("Depth Bounds Test"), stencil ("Stencil Test"), depth ("Depth Test"), then the
+// stencil update by the outcome and the depth write of the lanes that passed. All of it is
+// lane-parallel: texels are loaded per quad, split into depth (in the format's own units) and
+// stencil lanes, tested and recombined; only D32_FLOAT_S8_UINT splits its 8-byte texels in a
+// per-lane loop.
 #pragma once
 
 #include <bit>
@@ -11,34 +15,177 @@
 
 namespace softgpu::detail {
 
-/// Depth test (and write, when it passes and writing is on) of the live lanes against the
-/// depth attachment; returns the lanes that passed. D32F runs lane-parallel; D16 compares
-/// at its own precision (Vulkan: depth is converted to the attachment format first).
-inline LaneMask depthTestLanes(const DepthState& state, Image* depthImage, const QuadBatch& batch,
-                               const LaneLayout& layout, const Lanes& depth, LaneMask live) {
-  if (!state.testEnable || depthImage == nullptr) return live;
-  if (depthImage->format() == Format::D32_FLOAT) {
-    alignas(64) std::uint32_t stored[kLaneCount];
-    loadQuads(*depthImage, batch, stored);
-    live = live && compareDepth(state.compareOp, depth, std::bit_cast<Lanes>(stored));
-    if (state.writeEnable) {
-      const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
-      storeQuads(*depthImage, batch, values.data(), live);
-    }
-    return live;
+using LaneIntMask = LaneInts::mask_type;
+using LaneDoubles = stdx::rebind_simd_t<double, Lanes>;
+
+// The float and int lane types have different mask types; these move the bits across.
+inline LaneIntMask toIntMask(const LaneMask& m) { return LaneIntMask::__from_bitset(m.__to_bitset()); }
+
+/// UNORM depth in stored units, round(d * maxValue) as exact float integers (< 2^24), the
+/// same rounding as encodeDepth: clamp to [0, 1] (NaN to 0), exact product in double.
+inline Lanes unormDepthUnits(const Lanes& depth, double maxValue) {
+  const Lanes clamped = min(select(depth > 0.0f, depth, Lanes(0.0f)), Lanes(1.0f));
+  return stdx::static_simd_cast<Lanes>(stdx::nearbyint(stdx::static_simd_cast<LaneDoubles>(clamped) * maxValue));
+}
+
+/// The stencil value `op` makes of `s` (8-bit values in int lanes; VkStencilOp).
+inline LaneInts applyStencilOp(StencilOp op, const LaneInts& s, std::int32_t reference) {
+  switch (op) {
+    case StencilOp::Keep: return s;
+    case StencilOp::Zero: return LaneInts(0);
+    case StencilOp::Replace: return LaneInts(reference & 0xff);
+    case StencilOp::IncrementAndClamp: return min(s + 1, LaneInts(0xff));
+    case StencilOp::DecrementAndClamp: return max(s - 1, LaneInts(0));
+    case StencilOp::Invert: return ~s & 0xff;
+    case StencilOp::IncrementAndWrap: return (s + 1) & 0xff;
+    case StencilOp::DecrementAndWrap: return (s - 1) & 0xff;
   }
-  const Format format = depthImage->format();
-  for (int lane = 0; lane < kLaneCount; ++lane) {
-    if (!live[lane]) continue;
-    std::byte* texel = depthImage->texel(layout.x[lane], layout.y[lane]);
-    std::byte quantized[4];
-    encodeDepth(format, depth[lane], quantized);
-    const float fragment = decodeDepth(format, quantized);
-    if (compareDepth(state.compareOp, fragment, decodeDepth(format, texel))) {
-      if (state.writeEnable) encodeDepth(format, fragment, texel);
-    } else {
-      live[lane] = false;
+  return s;
+}
+
+/// A batch's depth/stencil texels: depth in stored units (D32F: the float; D16, D24: the
+/// integer as a float, exact) and stencil (0 without a stencil aspect).
+struct DepthStencilLanes {
+  Lanes depth;
+  LaneInts stencil;
+};
+
+inline DepthStencilLanes loadDepthStencil(const Image& image, const QuadBatch& batch) {
+  DepthStencilLanes t{Lanes(0.0f), LaneInts(0)};
+  switch (image.format()) {
+    case Format::D16_UNORM: {
+      alignas(64) std::uint16_t texels[kLaneCount];
+      loadQuads(image, batch, texels);
+      t.depth = stdx::static_simd_cast<Lanes>(LaneInts(texels, stdx::element_aligned));
+      break;
     }
+    case Format::D24_UNORM_S8_UINT: {
+      alignas(64) std::uint32_t texels[kLaneCount];
+      loadQuads(image, batch, texels);
+      const LaneInts words = std::bit_cast<LaneInts>(texels);
+      t.depth = stdx::static_simd_cast<Lanes>(words & 0x00ffffff);
+      t.stencil = (words >> 24) & 0xff;
+      break;
+    }
+    case Format::D32_FLOAT_S8_UINT: {
+      alignas(64) std::uint64_t texels[kLaneCount];
+      loadQuads(image, batch, texels);
+      alignas(64) std::uint32_t depthBits[kLaneCount];
+      alignas(64) std::int32_t stencil[kLaneCount];
+      for (int lane = 0; lane < kLaneCount; ++lane) {
+        depthBits[lane] = static_cast<std::uint32_t>(texels[lane]);
+        stencil[lane] = static_cast<std::int32_t>((texels[lane] >> 32) & 0xff);
+      }
+      t.depth = std::bit_cast<Lanes>(depthBits);
+      t.stencil = LaneInts(stencil, stdx::vector_aligned);
+      break;
+    }
+    default: {  // D32_FLOAT
+      alignas(64) std::uint32_t texels[kLaneCount];
+      loadQuads(image, batch, texels);
+      t.depth = std::bit_cast<Lanes>(texels);
+      break;
+    }
+  }
+  return t;
+}
+
+inline void storeDepthStencil(Image& image, const QuadBatch& batch, const DepthStencilLanes& t, const LaneMask& lanes) {
+  switch (image.format()) {
+    case Format::D16_UNORM: {
+      alignas(64) std::uint16_t texels[kLaneCount];
+      stdx::static_simd_cast<LaneInts>(t.depth).copy_to(texels, stdx::element_aligned);
+      storeQuads(image, batch, texels, lanes);
+      break;
+    }
+    case Format::D24_UNORM_S8_UINT: {
+      const LaneInts words = stdx::static_simd_cast<LaneInts>(t.depth) | (t.stencil << 24);
+      const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(words);
+      storeQuads(image, batch, texels.data(), lanes);
+      break;
+    }
+    case Format::D32_FLOAT_S8_UINT: {
+      const auto depthBits = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(t.depth);
+      alignas(64) std::int32_t stencil[kLaneCount];
+      t.stencil.copy_to(stencil, stdx::vector_aligned);
+      alignas(64) std::uint64_t texels[kLaneCount];
+      for (int lane = 0; lane < kLaneCount; ++lane)
+        texels[lane] = depthBits[lane] | (static_cast<std::uint64_t>(stencil[lane] & 0xff) << 32);
+      storeQuads(image, batch, texels, lanes);
+      break;
+    }
+    default: {  // D32_FLOAT
+      const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(t.depth);
+      storeQuads(image, batch, texels.data(), lanes);
+      break;
+    }
+  }
+}
+
+/// The general path: every format, bounds and stencil (see the file comment).
+inline LaneMask depthStencilTestAllLanes(const PipelineState& state, const StencilOpState& face, std::uint32_t reference,
+                                         Image& image, const QuadBatch& batch, const Lanes& depth, LaneMask live) {
+  const Format format = image.format();
+  const DepthState& ds = state.depth;
+  const bool stencilOn = state.stencil.testEnable && hasStencil(format);
+  DepthStencilLanes stored = loadDepthStencil(image, batch);
+
+  // The fragment's depth converted to the attachment's format before comparing (Vulkan
+  // "Depth Comparison"), and the stored depth as a [0, 1] value for the bounds test.
+  Lanes fragment = depth, storedValue = stored.depth;
+  if (format == Format::D16_UNORM) {
+    fragment = unormDepthUnits(depth, 65535.0);
+    storedValue = stored.depth / 65535.0f;
+  } else if (format == Format::D24_UNORM_S8_UINT) {
+    fragment = unormDepthUnits(depth, 16777215.0);
+    storedValue = stored.depth / 16777215.0f;
+  }
+  if (state.depthBounds.testEnable)
+    live = live && storedValue >= state.depthBounds.minDepthBounds && storedValue <= state.depthBounds.maxDepthBounds;
+
+  LaneMask stencilPass(true);
+  if (stencilOn) {
+    const std::int32_t compareMask = static_cast<std::int32_t>(face.compareMask & 0xff);
+    const Lanes storedMasked = stdx::static_simd_cast<Lanes>(stored.stencil & compareMask);
+    const Lanes referenceMasked(static_cast<float>(reference & static_cast<std::uint32_t>(compareMask)));
+    stencilPass = compareDepth(face.compareOp, referenceMasked, storedMasked);  // R op S, exact in float
+  }
+  const LaneMask depthPass = ds.testEnable ? compareDepth(ds.compareOp, fragment, stored.depth) : LaneMask(true);
+  const LaneMask passed = live && stencilPass && depthPass;
+
+  const bool writeDepth = ds.testEnable && ds.writeEnable;
+  if (!writeDepth && !stencilOn) return passed;
+  if (writeDepth) stored.depth = select(passed, fragment, stored.depth);
+  if (stencilOn) {
+    const auto ref = static_cast<std::int32_t>(reference & 0xff);
+    LaneInts updated = applyStencilOp(face.passOp, stored.stencil, ref);
+    stdx::where(toIntMask(!depthPass), updated) = applyStencilOp(face.depthFailOp, stored.stencil, ref);
+    stdx::where(toIntMask(!stencilPass), updated) = applyStencilOp(face.failOp, stored.stencil, ref);
+    const auto writeMask = static_cast<std::int32_t>(face.writeMask & 0xff);
+    stored.stencil = (stored.stencil & ~writeMask) | (updated & writeMask);
+  }
+  // Lanes whose values did not change are rewritten unchanged: the tile has one owner.
+  storeDepthStencil(image, batch, stored, stencilOn ? live : passed);
+  return passed;
+}
+
+/// Depth bounds, stencil and depth test (and the writes) of the live lanes against the
+/// depth/stencil attachment; returns the lanes that passed. `face` and `reference` are the
+/// primitive's stencil face state and reference. D32F without bounds keeps its own short path.
+inline LaneMask depthStencilTestLanes(const PipelineState& state, const StencilOpState& face, std::uint32_t reference,
+                                      Image* depthImage, const QuadBatch& batch, const Lanes& depth, LaneMask live) {
+  if (depthImage == nullptr) return live;
+  const DepthState& ds = state.depth;
+  const bool stencilOn = state.stencil.testEnable && hasStencil(depthImage->format());
+  if (!ds.testEnable && !stencilOn && !state.depthBounds.testEnable) return live;
+  if (depthImage->format() != Format::D32_FLOAT || state.depthBounds.testEnable)
+    return depthStencilTestAllLanes(state, face, reference, *depthImage, batch, depth, live);
+  alignas(64) std::uint32_t stored[kLaneCount];
+  loadQuads(*depthImage, batch, stored);
+  live = live && compareDepth(ds.compareOp, depth, std::bit_cast<Lanes>(stored));
+  if (ds.writeEnable) {
+    const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
+    storeQuads(*depthImage, batch, values.data(), live);
   }
   return live;
 }

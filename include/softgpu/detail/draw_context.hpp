@@ -8,6 +8,7 @@
 
 #include "softgpu/detail/fragment_batch.hpp"
 #include "softgpu/detail/raster_primitive.hpp"
+#include "softgpu/format.hpp"
 #include "softgpu/math/vec.hpp"
 #include "softgpu/pipeline_state.hpp"
 #include "softgpu/shader.hpp"
@@ -53,6 +54,12 @@ struct DrawContext {
   const PipelineKernels* kernels = nullptr;
   const void* shader = nullptr;
   std::uint32_t drawIndex = 0;
+  /// The stencil reference of front [0] and back [1] faces: the pipeline's, or the dynamic
+  /// one current at the draw (StencilState::dynamicReference).
+  std::uint32_t stencilReference[2] = {0, 0};
+  /// The pass's depth attachment format (depth bias needs its resolvable difference).
+  bool hasDepthAttachment = false;
+  Format depthFormat = Format::D32_FLOAT;
 };
 
 }  // namespace softgpu::detail

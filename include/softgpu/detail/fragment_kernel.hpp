@@ -39,9 +39,14 @@ template <class S>
   const Lanes py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
   const Lanes dx = px - prim.refX, dy = py - prim.refY;
   const Lanes depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+  // Lines and points are front-facing (Vulkan "Stencil Test").
+  const StencilOpState& stencilFace = prim.frontFacing ? state.stencil.front : state.stencil.back;
+  const std::uint32_t stencilReference = draw.stencilReference[prim.frontFacing ? 0 : 1];
 
+  // Early fragment tests (depth bounds, stencil, depth) when the shader can change neither
+  // the depth nor the coverage; otherwise they run after it.
   if constexpr (kEarlyDepth) {
-    live = depthTestLanes(state.depth, attachments.depth, batch, layout, depth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, depth, live);
     if (none(live)) return;
   }
 
@@ -84,7 +89,7 @@ template <class S>
     live = live && !out.discarded;
     const Lanes finalDepth =
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
-    live = depthTestLanes(state.depth, attachments.depth, batch, layout, finalDepth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, finalDepth, live);
   }
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return;

@@ -1,5 +1,5 @@
 // How the fragment stage reaches a batch's pixels: the lane layout of its quads, and loads
-// and stores of 32-bit texels of whole 2x2 quads in an attachment.
+// and stores of the texels of whole 2x2 quads in an attachment.
 #pragma once
 
 #include <algorithm>
@@ -29,22 +29,24 @@ struct LaneLayout {
   }
 };
 
-/// Reads the 2x2 texels of every quad of the batch, 32 bits each, into lane order; lanes
-/// past the batch read 0. Images keep a spare row, so a quad's far texels may lie past an edge.
-inline void loadQuads(const Image& image, const QuadBatch& batch, std::uint32_t* out) {
+/// Reads the 2x2 texels of every quad of the batch (Texel: an unsigned integer of the
+/// texel's size, 32 bits for RGBA8 and D32F) into lane order; lanes past the batch read 0.
+/// Images keep a spare row, so a quad's far texels may lie past an edge.
+template <class Texel> void loadQuads(const Image& image, const QuadBatch& batch, Texel* out) {
   const std::size_t pitch = image.rowPitch();
   // Bounded explicitly: g++ 12 cannot see that count <= kQuadsPerBatch and warns of overflow.
   const int count = std::clamp(batch.count, 0, kQuadsPerBatch);
   for (int q = 0; q < count; ++q) {
     const std::byte* row = image.texel(batch.x[q], batch.y[q]);
-    std::memcpy(out + 4 * q, row, 8);
-    std::memcpy(out + 4 * q + 2, row + pitch, 8);
+    std::memcpy(out + 4 * q, row, 2 * sizeof(Texel));
+    std::memcpy(out + 4 * q + 2, row + pitch, 2 * sizeof(Texel));
   }
   for (int lane = 4 * count; lane < kLaneCount; ++lane) out[lane] = 0;
 }
 
-/// Writes the live lanes' 32-bit texels back to their quads.
-inline void storeQuads(Image& image, const QuadBatch& batch, const std::uint32_t* values, const LaneMask& live) {
+/// Writes the live lanes' texels back to their quads.
+template <class Texel>
+void storeQuads(Image& image, const QuadBatch& batch, const Texel* values, const LaneMask& live) {
   const std::size_t pitch = image.rowPitch();
   const std::uint64_t bits = laneBits(live);
   for (int q = 0; q < batch.count; ++q) {
@@ -52,13 +54,13 @@ inline void storeQuads(Image& image, const QuadBatch& batch, const std::uint32_t
     if (quad == 0) continue;
     std::byte* row = image.texel(batch.x[q], batch.y[q]);
     if (quad == 15u) {
-      std::memcpy(row, values + 4 * q, 8);
-      std::memcpy(row + pitch, values + 4 * q + 2, 8);
+      std::memcpy(row, values + 4 * q, 2 * sizeof(Texel));
+      std::memcpy(row + pitch, values + 4 * q + 2, 2 * sizeof(Texel));
       continue;
     }
     for (int corner = 0; corner < 4; ++corner)
       if (quad & (1u << corner))
-        std::memcpy(row + (corner >> 1) * pitch + (corner & 1) * 4, values + 4 * q + corner, 4);
+        std::memcpy(row + (corner >> 1) * pitch + (corner & 1) * sizeof(Texel), values + 4 * q + corner, sizeof(Texel));
   }
 }
 

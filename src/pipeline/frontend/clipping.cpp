@@ -86,7 +86,7 @@ void clipTriangle(const ClipVertex (&triangle)[3], int floats, const ClipPlanes&
   }
 }
 
-bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1) {
+bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1, bool clipDepth) {
   // Each boundary as dot(plane, p) + offset >= 0; the segment is p(t) = a + t (b - a).
   const vec4 planes[7] = {
       range == ClipDepthRange::ZeroToOne ? vec4{0, 0, 1, 0} : vec4{0, 0, 1, 1},
@@ -95,7 +95,7 @@ bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, flo
   const float offsets[7] = {0, 0, 0, 0, 0, 0, -kMinClipW};
   t0 = 0.0f;
   t1 = 1.0f;
-  for (int p = 0; p < 7; ++p) {
+  for (int p = clipDepth ? 0 : 2; p < 7; ++p) {
     const float da = dot(planes[p], a) + offsets[p], db = dot(planes[p], b) + offsets[p];
     if (da < 0.0f && db < 0.0f) return false;
     if (da >= 0.0f && db >= 0.0f) continue;
@@ -107,9 +107,10 @@ bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, flo
   return true;
 }
 
-bool pointInsideViewVolume(const vec4& p, ClipDepthRange range) {
+bool pointInsideViewVolume(const vec4& p, ClipDepthRange range, bool clipDepth) {
   const float zMin = range == ClipDepthRange::ZeroToOne ? 0.0f : -p.w;
-  return p.w >= kMinClipW && p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= zMin && p.z <= p.w;
+  const bool insideDepth = !clipDepth || (p.z >= zMin && p.z <= p.w);
+  return p.w >= kMinClipW && p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && insideDepth;
 }
 
 }  // namespace softgpu::detail

@@ -59,11 +59,17 @@ inline constexpr int kMaxNewClipVertices = 2 * ClipPlanes::kCount;
 void clipTriangle(const ClipVertex (&triangle)[3], int floats, const ClipPlanes& planes, std::uint32_t planeMask,
                   float* storage, ClippedPolygon& out);
 
-/// Liang-Barsky clip of the segment a-b to the view volume (|x|, |y| <= w, depth range).
-/// Returns false when nothing remains; otherwise t0 <= t1 are the kept parameters.
-bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1);
+/// The clip planes near (bit 0) and far (bit 1); depth clamp turns them off (Vulkan
+/// "Primitive Clipping": with depthClampEnable the z bounds of the view volume are ignored).
+inline constexpr std::uint32_t kDepthClipPlanes = 3u;
 
-/// Whether a point lies inside the view volume (points are kept or culled whole).
-bool pointInsideViewVolume(const vec4& p, ClipDepthRange range);
+/// Liang-Barsky clip of the segment a-b to the view volume (|x|, |y| <= w, and the depth
+/// range unless clipDepth is false). Returns false when nothing remains; otherwise t0 <= t1
+/// are the kept parameters.
+bool clipLine(const vec4& a, const vec4& b, ClipDepthRange range, float& t0, float& t1, bool clipDepth = true);
+
+/// Whether a point lies inside the view volume, its depth range only when clipDepth (points
+/// are kept or culled whole).
+bool pointInsideViewVolume(const vec4& p, ClipDepthRange range, bool clipDepth = true);
 
 }  // namespace softgpu::detail

@@ -104,6 +104,8 @@ class PrimitiveProcessor {
         viewport_(makeViewportTransform(state_, target.width, target.height)) {
     const Viewport vp = state_.viewport.value_or(Viewport{0, 0, float(target.width), float(target.height), 0, 1});
     planes_ = makeTriangleClipPlanes(state_.clipDepthRange, vp.width, vp.height, kGuardBandPixels);
+    // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
+    if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
   }
 
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c) {
@@ -112,7 +114,8 @@ class PrimitiveProcessor {
       ++stats_.primitivesInvalid;
       return;
     }
-    const std::uint32_t codes[3] = {outcode(planes_, p[0]), outcode(planes_, p[1]), outcode(planes_, p[2])};
+    const std::uint32_t codes[3] = {outcode(planes_, p[0]) & activePlanes_, outcode(planes_, p[1]) & activePlanes_,
+                                    outcode(planes_, p[2]) & activePlanes_};
     if (codes[0] & codes[1] & codes[2]) {
       ++stats_.primitivesCulled;  // wholly outside one plane of the view volume
       return;
@@ -149,7 +152,7 @@ class PrimitiveProcessor {
       return;
     }
     float t0, t1;
-    if (!clipLine(pa, pb, state_.clipDepthRange, t0, t1)) {
+    if (!clipLine(pa, pb, state_.clipDepthRange, t0, t1, !state_.depthClampEnable)) {
       ++stats_.primitivesCulled;
       return;
     }
@@ -174,7 +177,7 @@ class PrimitiveProcessor {
       ++stats_.primitivesInvalid;
       return;
     }
-    if (!pointInsideViewVolume(p, state_.clipDepthRange)) {
+    if (!pointInsideViewVolume(p, state_.clipDepthRange, !state_.depthClampEnable)) {
       ++stats_.primitivesCulled;
       return;
     }
@@ -219,6 +222,7 @@ class PrimitiveProcessor {
   int floats_;
   ViewportTransform viewport_;
   ClipPlanes planes_;
+  std::uint32_t activePlanes_ = ~0u;
   FrameArena::Mark mark_{};
   float* attributes_ = nullptr;
 };

@@ -4,6 +4,8 @@
 // int64 holds them exactly.
 #include "primitive_setup.hpp"
 
+#include "depth_bias.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -156,8 +158,13 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
   out.invW = {static_cast<float>(l1a * (q1 - q0) + l2a * (q2 - q0)), static_cast<float>(l1b * (q1 - q0) + l2b * (q2 - q0)),
               static_cast<float>(q0)};
   const double z0 = w[0].z, z1 = w[1].z, z2 = w[2].z;
-  out.depth = {static_cast<float>(l1a * (z1 - z0) + l2a * (z2 - z0)), static_cast<float>(l1b * (z1 - z0) + l2b * (z2 - z0)),
-               static_cast<float>(z0)};
+  const double dzdx = l1a * (z1 - z0) + l2a * (z2 - z0), dzdy = l1b * (z1 - z0) + l2b * (z2 - z0);
+  double biasedZ0 = z0;
+  if (const DepthBiasState& bias = draw.state->depthBias; bias.enable) {
+    const double r = minimumResolvableDifference(draw, std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)}));
+    biasedZ0 += depthBiasOffset(bias, dzdx, dzdy, r);
+  }
+  out.depth = {static_cast<float>(dzdx), static_cast<float>(dzdy), static_cast<float>(biasedZ0)};
   out.minDepth = vp.minDepth;
   out.maxDepth = vp.maxDepth;
   writeAttributes(draw, v[0].varyings, v[1].varyings, v[2].varyings, flatSource, attributeStorage);

@@ -20,6 +20,31 @@ void clearRect(Image& image, const Rect& r, const vec4& value) {
   for (int y = r.y + 1; y < r.y + r.height; ++y) std::memcpy(image.texel(r.x, y), first, r.width * bpp);
 }
 
+/// Clears the depth and/or stencil aspect of a depth attachment's rectangle (Vulkan clears
+/// each aspect by its own load op, so one may be cleared while the other is loaded).
+void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear) {
+  const Format f = image.format();
+  const bool depth = clear.depth.has_value(), stencil = clear.stencil.has_value() && hasStencil(f);
+  if (!depth && !stencil) return;
+  const float depthValue = clear.depth.value_or(0.0f);
+  const auto stencilValue = static_cast<std::uint8_t>(clear.stencil.value_or(0));
+  if (depth && (stencil || !hasStencil(f))) {  // whole texels: one memcpy per row
+    std::byte texel[16]{};
+    encodeDepth(f, depthValue, texel);
+    encodeStencil(f, stencilValue, texel);
+    const std::size_t bpp = bytesPerTexel(f);
+    std::byte* first = image.texel(r.x, r.y);
+    for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
+    for (int y = r.y + 1; y < r.y + r.height; ++y) std::memcpy(image.texel(r.x, y), first, r.width * bpp);
+    return;
+  }
+  for (int y = r.y; y < r.y + r.height; ++y)
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      if (depth) encodeDepth(f, depthValue, image.texel(x, y));
+      if (stencil) encodeStencil(f, stencilValue, image.texel(x, y));
+    }
+}
+
 }  // namespace
 
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
@@ -27,7 +52,7 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments
   const Rect rect = bins.tileRect(tile);
   for (int a = 0; a < attachments.colorCount; ++a)
     if (clear.color[a] && attachments.color[a]) clearRect(*attachments.color[a], rect, *clear.color[a]);
-  if (clear.depth && attachments.depth) clearRect(*attachments.depth, rect, {*clear.depth, 0.0f, 0.0f, 1.0f});
+  if (attachments.depth) clearDepthStencilRect(*attachments.depth, rect, clear);
 
   bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
     QuadEmitter emitter(prim, attachments, countersByDraw[prim.draw->drawIndex]);
