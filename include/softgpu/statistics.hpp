@@ -16,7 +16,8 @@ struct PipelineStatistics {
   std::uint64_t primitivesRasterized = 0;      ///< triangles, lines and points set up for rasterization (a clipped
                                                ///< triangle may become several)
   std::uint64_t fragmentsShaded = 0;           ///< fragment shader invocations (covered pixels shaded)
-  std::uint64_t depthTestPasses = 0;           ///< fragments that passed the depth test (all, when it is off)
+  std::uint64_t depthTestPasses = 0;           ///< fragments that passed the depth bounds, stencil and depth
+                                               ///< tests (all, when they are off)
 
   PipelineStatistics& operator+=(const PipelineStatistics& o) {
     verticesIn += o.verticesIn;
