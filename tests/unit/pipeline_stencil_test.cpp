@@ -336,9 +336,9 @@ bool inShadow(int x, int y) {
   return false;
 }
 
-/// Ambient pass (tag 1, depth Less, writes), the volumes with two-sided stencil (no color
-/// effect: they are tagged 3 but fail the... see below), then the lit pass (tag 2) with
-/// depth Equal and stencil Equal 0.
+/// The ambient pass (tag 1, depth LessOrEqual, writes), the volumes with two-sided stencil
+/// (color writes masked off, no depth writes), then the lit pass (tag 2) with depth Equal and
+/// stencil Equal 0: shadowed pixels keep tag 1.
 StencilFrame renderShadowScene(Device& device, bool zFail, Format format) {
   PipelineState ambient = standardState();
   ambient.depth = {true, true, CompareOp::LessOrEqual};

@@ -1,6 +1,7 @@
 // Depth bias (see depth_bias.hpp).
 #include "depth_bias.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace softgpu::detail {
