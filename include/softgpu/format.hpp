@@ -47,6 +47,10 @@ enum class Format : std::uint8_t {
   RGBA16_FLOAT,
   RG32_FLOAT,
   R32_UINT,
+  /// 32 bits per texel: depth in bits 0..23 (UNORM), stencil in bits 24..31.
+  D24_UNORM_S8_UINT,
+  /// 8 bytes per texel: bytes 0..3 the float depth, byte 4 the stencil, bytes 5..7 zero.
+  D32_FLOAT_S8_UINT,
 };
 
 /// How a color format stores its channels, which decides how blending and logic ops treat
@@ -55,12 +59,15 @@ enum class FormatClass : std::uint8_t { Unorm, Srgb, Float, Uint, Depth };
 
 /// Bytes per texel.
 std::size_t bytesPerTexel(Format f);
+/// Depth formats, with or without stencil: the formats a depth/stencil attachment may have.
 bool isDepthFormat(Format f);
 FormatClass formatClass(Format f);
 /// Number of color channels stored (1 to 4; depth formats 1).
 int channelCount(Format f);
 /// Bits of channel `channel` (0 = R .. 3 = A); 0 for a channel the format lacks.
 int channelBits(Format f, int channel);
+/// D24_UNORM_S8_UINT and D32_FLOAT_S8_UINT: depth formats with an 8-bit stencil aspect.
+bool hasStencil(Format f);
 std::string_view formatName(Format f);
 /// Whether f is one of the enumerators (bad values from casts are not).
 bool isValidFormat(Format f);
@@ -71,9 +78,16 @@ void encodeColor(Format f, const vec4& linear, std::byte* dst);
 vec4 decodeColor(Format f, const std::byte* src);
 /// Integer formats: the stored integers of the texel (missing channels 0, alpha 1).
 std::array<std::uint32_t, 4> decodeUint(Format f, const std::byte* src);
-/// Depth formats: encode a [0, 1] depth value (D16 rounds to nearest 1/65535) and decode it.
+/// Depth formats: encode a [0, 1] depth value and decode it. UNORM depth (D16, D24) clamps
+/// to [0, 1] and rounds d * (2^n - 1) to nearest, ties to even (computed exactly, in double);
+/// float depth is stored as is. Only the depth bits of the texel are written, so a combined
+/// depth/stencil texel keeps its stencil.
 void encodeDepth(Format f, float depth, std::byte* dst);
 float decodeDepth(Format f, const std::byte* src);
+/// Stencil of a format with a stencil aspect; writes only the stencil bits. Formats without
+/// stencil: encodeStencil does nothing and decodeStencil reads 0.
+void encodeStencil(Format f, std::uint8_t stencil, std::byte* dst);
+std::uint8_t decodeStencil(Format f, const std::byte* src);
 
 float srgbToLinear(float c);
 float linearToSrgb(float c);

@@ -31,6 +31,8 @@ FormatInfo infoOf(Format f) {
     case Format::RGBA32_FLOAT: return {"RGBA32_FLOAT", 16, 4, {32, 32, 32, 32}, C::Float};
     case Format::D32_FLOAT: return {"D32_FLOAT", 4, 1, {32, 0, 0, 0}, C::Depth};
     case Format::D16_UNORM: return {"D16_UNORM", 2, 1, {16, 0, 0, 0}, C::Depth};
+    case Format::D24_UNORM_S8_UINT: return {"D24_UNORM_S8_UINT", 4, 1, {24, 0, 0, 0}, C::Depth};
+    case Format::D32_FLOAT_S8_UINT: return {"D32_FLOAT_S8_UINT", 8, 1, {32, 0, 0, 0}, C::Depth};
     case Format::R8_UNORM: return {"R8_UNORM", 1, 1, {8, 0, 0, 0}, C::Unorm};
     case Format::R8_SRGB: return {"R8_SRGB", 1, 1, {8, 0, 0, 0}, C::Srgb};
     case Format::R8_UINT: return {"R8_UINT", 1, 1, {8, 0, 0, 0}, C::Uint};
@@ -126,7 +128,8 @@ std::uint8_t linearToSrgb8(float v) {
 }  // namespace detail
 
 std::size_t bytesPerTexel(Format f) { return checkedInfo(f, "bytesPerTexel").bytes; }
-bool isDepthFormat(Format f) { return f == Format::D32_FLOAT || f == Format::D16_UNORM; }
+bool isDepthFormat(Format f) { return f == Format::D32_FLOAT || f == Format::D16_UNORM || hasStencil(f); }
+bool hasStencil(Format f) { return f == Format::D24_UNORM_S8_UINT || f == Format::D32_FLOAT_S8_UINT; }
 FormatClass formatClass(Format f) { return checkedInfo(f, "formatClass").kind; }
 int channelCount(Format f) { return checkedInfo(f, "channelCount").channels; }
 int channelBits(Format f, int channel) {
@@ -182,7 +185,9 @@ void encodeColor(Format f, const vec4& c, std::byte* dst) {
   const int n = info.channels;
   switch (f) {
     case Format::D32_FLOAT:
-    case Format::D16_UNORM: encodeDepth(f, c.x, dst); return;
+    case Format::D16_UNORM:
+    case Format::D24_UNORM_S8_UINT:
+    case Format::D32_FLOAT_S8_UINT: encodeDepth(f, c.x, dst); return;
     case Format::RGB10A2_UNORM: {
       const std::uint32_t word = toUnorm(c.x, 10) | (toUnorm(c.y, 10) << 10) | (toUnorm(c.z, 10) << 20) |
                                  (toUnorm(c.w, 2) << 30);
@@ -232,7 +237,9 @@ vec4 decodeColor(Format f, const std::byte* src) {
   vec4 v{0.0f, 0.0f, 0.0f, 1.0f};
   switch (f) {
     case Format::D32_FLOAT:
-    case Format::D16_UNORM: return {decodeDepth(f, src), 0.0f, 0.0f, 1.0f};
+    case Format::D16_UNORM:
+    case Format::D24_UNORM_S8_UINT:
+    case Format::D32_FLOAT_S8_UINT: return {decodeDepth(f, src), 0.0f, 0.0f, 1.0f};
     case Format::RGB10A2_UNORM: {
       std::uint32_t w;
       std::memcpy(&w, src, 4);
@@ -284,24 +291,68 @@ std::array<std::uint32_t, 4> decodeUint(Format f, const std::byte* src) {
   return u;
 }
 
+// Depth and stencil texels (layouts in format.hpp). UNORM depth rounds the exact product
+// d * (2^n - 1) (a float times a 24-bit integer is exact in double), as the backend's lanes do.
+namespace {
+std::uint32_t depthToUnorm(float depth, double maxValue) {
+  if (!(depth > 0.0f)) return 0;
+  if (depth >= 1.0f) return static_cast<std::uint32_t>(maxValue);
+  return static_cast<std::uint32_t>(std::nearbyint(static_cast<double>(depth) * maxValue));
+}
+constexpr double kUnorm16Max = 65535.0, kUnorm24Max = 16777215.0;
+constexpr std::uint32_t kDepth24Bits = 0x00ffffffu;
+// Texels are little-endian words (the D24S8 stencil is byte 3).
+static_assert(std::endian::native == std::endian::little);
+}  // namespace
+
 void encodeDepth(Format f, float depth, std::byte* dst) {
-  if (f == Format::D16_UNORM) {
-    const auto v = static_cast<std::uint16_t>(toUnorm(depth, 16));
-    std::memcpy(dst, &v, 2);
-  } else {
-    std::memcpy(dst, &depth, 4);
+  switch (f) {
+    case Format::D16_UNORM: {
+      const auto v = static_cast<std::uint16_t>(depthToUnorm(depth, kUnorm16Max));
+      std::memcpy(dst, &v, 2);
+      return;
+    }
+    case Format::D24_UNORM_S8_UINT: {
+      std::uint32_t texel;
+      std::memcpy(&texel, dst, 4);
+      texel = (texel & ~kDepth24Bits) | depthToUnorm(depth, kUnorm24Max);
+      std::memcpy(dst, &texel, 4);
+      return;
+    }
+    default: std::memcpy(dst, &depth, 4); return;  // D32_FLOAT, D32_FLOAT_S8_UINT
   }
 }
 
 float decodeDepth(Format f, const std::byte* src) {
-  if (f == Format::D16_UNORM) {
-    std::uint16_t v;
-    std::memcpy(&v, src, 2);
-    return v / 65535.0f;
+  switch (f) {
+    case Format::D16_UNORM: {
+      std::uint16_t v;
+      std::memcpy(&v, src, 2);
+      return v / 65535.0f;
+    }
+    case Format::D24_UNORM_S8_UINT: {
+      std::uint32_t texel;
+      std::memcpy(&texel, src, 4);
+      return static_cast<float>(texel & kDepth24Bits) / 16777215.0f;
+    }
+    default: {
+      float d;
+      std::memcpy(&d, src, 4);
+      return d;
+    }
   }
-  float d;
-  std::memcpy(&d, src, 4);
-  return d;
+}
+
+void encodeStencil(Format f, std::uint8_t stencil, std::byte* dst) {
+  if (f == Format::D24_UNORM_S8_UINT) std::memcpy(dst + 3, &stencil, 1);  // bits 24..31, little endian
+  if (f == Format::D32_FLOAT_S8_UINT) std::memcpy(dst + 4, &stencil, 1);
+}
+
+std::uint8_t decodeStencil(Format f, const std::byte* src) {
+  std::uint8_t s = 0;
+  if (f == Format::D24_UNORM_S8_UINT) std::memcpy(&s, src + 3, 1);
+  if (f == Format::D32_FLOAT_S8_UINT) std::memcpy(&s, src + 4, 1);
+  return s;
 }
 
 }  // namespace softgpu

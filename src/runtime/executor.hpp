@@ -26,7 +26,8 @@ class Executor {
  private:
   /// The inputs of a draw with the current bindings (params left for the caller).
   DrawInput drawInput(const PipelineBase& pipeline, const void* uniforms, std::uint32_t drawIndex,
-                      const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices);
+                      const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices,
+                      const command::BeginRendering& pass, const std::uint32_t (&dynamicStencilReference)[2]);
   void runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics);
 
   ThreadPool pool_;

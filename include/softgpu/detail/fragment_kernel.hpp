@@ -35,8 +35,8 @@ struct LaneGeometry {
   }
 };
 
-/// The lanes of an early-tested primitive's batch that pass the depth test (which also
-/// writes their depth): the visibility pass of hidden surface removal, which shades later
+/// The lanes of an early-tested primitive's batch that pass the fragment tests (which also
+/// update depth and stencil): the visibility pass of hidden surface removal, which shades later
 /// only what stays visible.
 [[gnu::flatten]] inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                                FragmentCounters& counters) {
@@ -44,7 +44,11 @@ struct LaneGeometry {
   LaneMask live;
   live.copy_from(layout.covered.data(), stdx::element_aligned);
   const LaneGeometry lanes(prim, layout);
-  live = depthTestLanes(prim.draw->state->depth, attachments.depth, batch, layout, lanes.depth, live);
+  const DrawContext& draw = *prim.draw;
+  const PipelineState& state = *draw.state;
+  const StencilOpState& face = prim.frontFacing ? state.stencil.front : state.stencil.back;
+  live = depthStencilTestLanes(state, face, draw.stencilReference[prim.frontFacing ? 0 : 1], attachments.depth, batch,
+                               lanes.depth, live);
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   return live;
 }
@@ -72,9 +76,14 @@ template <class S, bool kDepthResolved = false>
   const LaneGeometry geometry(prim, layout);
   const Lanes &px = geometry.px, &py = geometry.py, &dx = geometry.dx, &dy = geometry.dy;
   const Lanes& depth = geometry.depth;
+  // Lines and points are front-facing (Vulkan "Stencil Test").
+  const StencilOpState& stencilFace = prim.frontFacing ? state.stencil.front : state.stencil.back;
+  const std::uint32_t stencilReference = draw.stencilReference[prim.frontFacing ? 0 : 1];
 
+  // Early fragment tests (depth bounds, stencil, depth) when the shader can change neither
+  // the depth nor the coverage; otherwise they run after it.
   if constexpr (kEarlyDepth && !kDepthResolved) {
-    live = depthTestLanes(state.depth, attachments.depth, batch, layout, depth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, depth, live);
     if (none(live)) return 0;
   }
 
@@ -117,7 +126,7 @@ template <class S, bool kDepthResolved = false>
     live = live && !out.discarded;
     const Lanes finalDepth =
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
-    live = depthTestLanes(state.depth, attachments.depth, batch, layout, finalDepth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, finalDepth, live);
   }
   if constexpr (!kDepthResolved) counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return 0;

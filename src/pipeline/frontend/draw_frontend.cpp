@@ -146,7 +146,10 @@ class PrimitiveProcessor {
                      PipelineStatistics& stats)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), stats_(stats), floats_(in.draw->kernels->varyingFloats),
-        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {}
+        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
+    // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
+    if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
+  }
 
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c) {
     const vec4 p[3] = {position(a), position(b), position(c)};
@@ -157,7 +160,8 @@ class PrimitiveProcessor {
     const int view = viewportOf(a);
     const ViewportTransform& vp = viewports_.transform[view];
     const ClipPlanes& planes = viewports_.planes[view];
-    const std::uint32_t codes[3] = {outcode(planes, p[0]), outcode(planes, p[1]), outcode(planes, p[2])};
+    const std::uint32_t codes[3] = {outcode(planes, p[0]) & activePlanes_, outcode(planes, p[1]) & activePlanes_,
+                                    outcode(planes, p[2]) & activePlanes_};
     if (codes[0] & codes[1] & codes[2]) {
       ++stats_.primitivesCulled;  // wholly outside one plane of the view volume
       return;
@@ -257,7 +261,7 @@ class PrimitiveProcessor {
   bool segment(std::uint32_t id, SetupVertex a, SetupVertex b, const float* flatSource, const ViewportTransform& vp,
                bool frontFacing) {
     float t0, t1;
-    if (!clipLine(a.position, b.position, state_.clipDepthRange, t0, t1)) return false;
+    if (!clipLine(a.position, b.position, state_.clipDepthRange, t0, t1, !state_.depthClampEnable)) return false;
     float storage[2 * kMaxVaryingFloats];
     SetupVertex v[2] = {a, b};
     if (t0 > 0.0f || t1 < 1.0f) {
@@ -299,7 +303,7 @@ class PrimitiveProcessor {
   /// Culls (whole, outside the view volume), sets up and bins one point.
   bool pointAt(std::uint32_t id, const SetupVertex& v, const float* flatSource, const ViewportTransform& vp,
                bool frontFacing) {
-    if (!pointInsideViewVolume(v.position, state_.clipDepthRange)) return false;
+    if (!pointInsideViewVolume(v.position, state_.clipDepthRange, !state_.depthClampEnable)) return false;
     RasterPrimitive* prim = beginPrimitive();
     const SetupResult result = setupPoint(v, flatSource, draw_, vp, state_.pointSize, id, attributes_, *prim);
     prim->frontFacing = frontFacing;
@@ -340,6 +344,7 @@ class PrimitiveProcessor {
   int floats_;
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
+  std::uint32_t activePlanes_ = ~0u;  ///< clip planes in use (depth clamp drops near and far)
   FrameArena::Mark mark_{};
   float* attributes_ = nullptr;
 };

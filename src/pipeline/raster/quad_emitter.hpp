@@ -31,7 +31,10 @@ class QuadEmitter {
   QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters,
               TileState& tile, std::uint32_t owner)
       : primitive_(primitive), attachments_(attachments), counters_(counters), tile_(tile), owner_(owner),
-        depth32_(attachments.depth && attachments.depth->format() == Format::D32_FLOAT ? attachments.depth : nullptr),
+        depth32_(attachments.depth && attachments.depth->format() == Format::D32_FLOAT &&
+                         !primitive.draw->state->depthBounds.testEnable
+                     ? attachments.depth
+                     : nullptr),
         tileRight_(tile.visibility.tile().x + tile.visibility.tile().width),
         tileBottom_(tile.visibility.tile().y + tile.visibility.tile().height),
         kernel_(primitive.draw->kernels->fragment),
