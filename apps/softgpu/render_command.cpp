@@ -42,6 +42,8 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
   return choices;
 }
 
+constexpr std::array<Choice<int>, 5> kMsaaChoices{{{"1", 1}, {"2", 2}, {"4", 4}, {"8", 8}, {"16", 16}}};
+
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
 
@@ -202,6 +204,10 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
       "faces to discard (default none)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
+  addParsedOption(
+      cmd, "--msaa", o.settings.samples,
+      [](std::string_view value) { return parseChoice<int>(value, kMsaaChoices); }, "1|2|4|8|16",
+      "samples per pixel, resolved (averaged) before writing (default 1)");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",
                   "material color, 0..1 (default " + text(defaults.color) + ")");
   addParsedOption(cmd, "--background", o.settings.background, parseColor, "R,G,B",

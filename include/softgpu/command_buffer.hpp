@@ -68,11 +68,16 @@ struct Draw {
   std::int32_t vertexOffset;
   std::uint32_t firstInstance;
 };
+struct ResolveImage {
+  const Image* source;
+  Image* destination;
+  ResolveMode mode;
+};
 }  // namespace command
 
 using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
                              command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
-                             command::Draw>;
+                             command::Draw, command::ResolveImage>;
 
 class CommandBuffer {
  public:
@@ -92,6 +97,11 @@ class CommandBuffer {
                      std::uint32_t firstInstance = 0);
   std::uint32_t drawIndexed(std::uint32_t indexCount, std::uint32_t instanceCount = 1, std::uint32_t firstIndex = 0,
                             std::int32_t vertexOffset = 0, std::uint32_t firstInstance = 0);
+  /// Resolves the multisampled `source` into the 1-sample `destination` of the same size and
+  /// format (Vulkan vkCmdResolveImage, plus the depth resolve modes of resolve attachments):
+  /// color averages (sRGB in linear space) or takes sample 0, depth takes any ResolveMode.
+  /// Recorded outside beginRendering/endRendering; runs after the commands before it.
+  void resolveImage(const Image& source, Image& destination, ResolveMode mode = ResolveMode::Average);
   /// Forgets every command, keeping the memory for the next recording.
   void reset();
 
@@ -105,6 +115,7 @@ class CommandBuffer {
   detail::ObjectArena uniforms_;
   bool inRendering_ = false;
   bool indexBound_ = false;
+  int renderSamples_ = 1;  ///< sample count of the current render target
   const PipelineBase* boundPipeline_ = nullptr;
   std::type_index boundShaderType_ = typeid(void);
   std::uint32_t drawCount_ = 0;

@@ -1,5 +1,8 @@
 // Images: 2D arrays of texels in one Format, used as render-target attachments and read back
-// by the application. Row 0 is the top of the image.
+// by the application. Row 0 is the top of the image. A multisampled image holds `samples`
+// planes, sample-major: plane s holds sample s of every pixel and is laid out like a
+// 1-sample image, directly below plane s - 1 (sample s of (x, y) is row y + s * height of
+// one tall image), so the backend's quad loads and stores work on a plane unchanged.
 #pragma once
 
 #include <cstddef>
@@ -8,6 +11,7 @@
 #include <vector>
 
 #include "softgpu/format.hpp"
+#include "softgpu/multisample.hpp"
 
 namespace softgpu {
 
@@ -17,36 +21,45 @@ class Image {
   static constexpr int kMaxDimension = 16384;
 
   Image() = default;
-  Image(Format format, int width, int height);
+  /// `samples` is 1, 2, 4, 8 or 16 (others throw ApiError).
+  Image(Format format, int width, int height, int samples = 1);
 
   Format format() const { return format_; }
   int width() const { return width_; }
   int height() const { return height_; }
   std::size_t rowPitch() const { return pitch_; }
   std::size_t texelSize() const { return texelSize_; }
+  int samples() const { return samples_; }
 
-  std::byte* texel(int x, int y) { return data_.data() + y * pitch_ + x * texelSize_; }
-  const std::byte* texel(int x, int y) const { return data_.data() + y * pitch_ + x * texelSize_; }
-  /// The texels, row by row (row 0 = top), tightly packed.
-  std::span<std::byte> bytes() { return {data_.data(), pitch_ * height_}; }
-  std::span<const std::byte> bytes() const { return {data_.data(), pitch_ * height_}; }
+  /// Sample `sample` of pixel (x, y): row y + sample * height of the plane stack.
+  std::byte* texel(int x, int y, int sample = 0) { return data_.data() + offset(x, y, sample); }
+  const std::byte* texel(int x, int y, int sample = 0) const { return data_.data() + offset(x, y, sample); }
+  /// The texels, row by row (row 0 = top), tightly packed; plane after plane when multisampled.
+  std::span<std::byte> bytes() { return {data_.data(), pitch_ * height_ * samples_}; }
+  std::span<const std::byte> bytes() const { return {data_.data(), pitch_ * height_ * samples_}; }
 
-  /// Fills every texel: color formats take linear RGBA, depth formats take color.x as depth.
+  /// Fills every texel (every sample): color formats take linear RGBA, depth formats take
+  /// color.x as depth.
   void clear(const vec4& value);
   void clearDepth(float depth);
 
-  /// Readback helpers (row 0 = top).
-  vec4 readColor(int x, int y) const;
-  float readDepth(int x, int y) const;
-  /// The image as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes, float
-  /// formats are clamped to [0, 1] and rounded).
-  std::vector<std::uint8_t> readRGBA8() const;
-  /// Depth or R32F images as floats, row 0 = top.
-  std::vector<float> readFloats() const;
+  /// Readback helpers (row 0 = top), of one sample.
+  vec4 readColor(int x, int y, int sample = 0) const;
+  float readDepth(int x, int y, int sample = 0) const;
+  /// One sample plane as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes,
+  /// float formats are clamped to [0, 1] and rounded).
+  std::vector<std::uint8_t> readRGBA8(int sample = 0) const;
+  /// One sample plane of a depth or R32F image as floats, row 0 = top.
+  std::vector<float> readFloats(int sample = 0) const;
 
  private:
+  std::size_t offset(int x, int y, int sample) const {
+    return (static_cast<std::size_t>(sample) * height_ + y) * pitch_ + x * texelSize_;
+  }
+  void requireSample(const char* what, int sample) const;
+
   Format format_ = Format::RGBA8_UNORM;
-  int width_ = 0, height_ = 0;
+  int width_ = 0, height_ = 0, samples_ = 1;
   std::size_t texelSize_ = 4, pitch_ = 0;
   // One row more than the texels: the backend reads whole 2x2 quads, whose far row or column
   // may lie one past the edge (those lanes are masked, never written).

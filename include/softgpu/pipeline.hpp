@@ -7,6 +7,7 @@
 
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/fragment_kernel.hpp"
+#include "softgpu/detail/multisample_fragment_kernel.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 #include "softgpu/pipeline_state.hpp"
 #include "softgpu/shader.hpp"
@@ -46,7 +47,10 @@ template <Shader S> class Pipeline : public PipelineBase {
     auto data = std::make_shared<Data>();
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;
-    data->kernels.fragment = &detail::shadeQuadBatch<S>;
+    // The 1-sample kernel unless the state needs per-sample work (see MultisampleState).
+    const MultisampleState& ms = state.multisample;
+    const bool perSample = ms.rasterizationSamples > 1 || ms.alphaToCoverageEnable || (ms.sampleMask & 1u) == 0;
+    data->kernels.fragment = perSample ? &detail::shadeQuadBatchMultisample<S> : &detail::shadeQuadBatch<S>;
     data->kernels.varyingFloats = kFloats;
     for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
     data->shader = std::make_shared<const S>(shader);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "softgpu/math/clip_depth_range.hpp"
+#include "softgpu/multisample.hpp"
 
 namespace softgpu {
 
@@ -84,6 +85,7 @@ struct PipelineState {
   /// Side of the square drawn for each point, in pixels.
   float pointSize = 1.0f;
   DepthState depth;
+  MultisampleState multisample;
   std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
 };
 

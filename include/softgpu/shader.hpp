@@ -55,6 +55,12 @@ template <class F, class V> struct FragmentInput {
   vec4T<F> fragCoord;
   bool frontFacing = true;
   std::uint32_t primitiveId = 0;
+  /// Sample shading (MultisampleState): the sample this invocation shades (all lanes of a
+  /// batch shade the same sample) and its position in the pixel, in [0, 1)^2 from the
+  /// top-left corner; fragCoord and the varyings are then taken at that sample. Shading once
+  /// per pixel: sample 0 and the pixel center (0.5, 0.5).
+  int sampleId = 0;
+  vec2 samplePosition{0.5f, 0.5f};
 };
 
 /// What a fragment shader writes: `Colors` colors (one per attachment from attachment 0),

@@ -46,6 +46,11 @@ void PipelineBase::validate(const PipelineState& s) {
   }
   if (s.scissor && (s.scissor->width < 0 || s.scissor->height < 0)) fail("the scissor has a negative size");
   if (!(s.pointSize > 0.0f) || !std::isfinite(s.pointSize)) fail("pointSize must be positive and finite");
+  const MultisampleState& ms = s.multisample;
+  if (!isValidSampleCount(ms.rasterizationSamples))
+    fail("multisample.rasterizationSamples is " + std::to_string(ms.rasterizationSamples) + ", not 1, 2, 4, 8 or 16");
+  if (!(ms.minSampleShading >= 0.0f && ms.minSampleShading <= 1.0f))
+    fail("multisample.minSampleShading must lie in [0, 1]");
 }
 
 }  // namespace softgpu

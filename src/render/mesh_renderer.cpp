@@ -152,6 +152,7 @@ struct MeshRenderer::Impl {
   std::unique_ptr<ModeDraw> draw;
   render::MeshUniforms uniforms;
   Image color, depth;
+  Image multisampleColor, multisampleDepth;  ///< the render target when settings.samples > 1
   CommandBuffer commands;
   PipelineStatistics stats;
   StageTimings timings;
@@ -172,6 +173,11 @@ struct MeshRenderer::Impl {
     state.topology = Topology::TriangleList;
     state.cullMode = s.cull;
     state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
+    state.multisample.rasterizationSamples = s.samples;
+    if (s.samples > 1) {
+      multisampleColor = Image(Format::RGBA8_UNORM, s.width, s.height, s.samples);
+      multisampleDepth = Image(Format::D32_FLOAT, s.width, s.height, s.samples);
+    }
     draw = makeModeDraw(s.shading, device, state);
     uniforms = makeUniforms(s);
   }
@@ -183,12 +189,19 @@ struct MeshRenderer::Impl {
     clear.color[0] = vec4{bg, 1.0f};
     clear.depth = 1.0f;
     commands.reset();
-    commands.beginRendering(RenderTarget::of(&color, &depth), clear);
+    const bool multisampled = settings.samples > 1;
+    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
+                                         : RenderTarget::of(&color, &depth),
+                            clear);
     draw->record(commands, uniforms);
     commands.bindVertexBuffer(0, vertexBuffer);
     commands.bindIndexBuffer(indexBuffer, IndexType::U32);
     commands.drawIndexed(indexCount);
     commands.endRendering();
+    if (multisampled) {
+      commands.resolveImage(multisampleColor, color, ResolveMode::Average);
+      commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
+    }
     const Fence fence = device.queue().submit(commands);
     fence.wait();
     stats = fence.drawStatistics().at(0);

@@ -10,38 +10,54 @@
 
 namespace softgpu {
 
-Image::Image(Format format, int width, int height) : format_(format), width_(width), height_(height) {
+Image::Image(Format format, int width, int height, int samples)
+    : format_(format), width_(width), height_(height), samples_(samples) {
   if (width < 1 || height < 1 || width > kMaxDimension || height > kMaxDimension)
     throw ApiError("Image: size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is outside 1.." + std::to_string(kMaxDimension));
+  if (!isValidSampleCount(samples))
+    throw ApiError("Image: sample count " + std::to_string(samples) + " is not 1, 2, 4, 8 or 16");
   texelSize_ = bytesPerTexel(format);
   pitch_ = static_cast<std::size_t>(width) * texelSize_;
-  data_.resize(pitch_ * (static_cast<std::size_t>(height) + 1) + texelSize_);
+  data_.resize(pitch_ * (static_cast<std::size_t>(height) * samples + 1) + texelSize_);
+}
+
+void Image::requireSample(const char* what, int sample) const {
+  if (sample < 0 || sample >= samples_)
+    throw ApiError(std::string("Image::") + what + ": sample " + std::to_string(sample) + " is outside 0.." +
+                   std::to_string(samples_ - 1));
 }
 
 void Image::clear(const vec4& value) {
   if (data_.empty()) return;
   std::byte texel[16];
   encodeColor(format_, value, texel);
-  const std::size_t size = pitch_ * height_;
+  const std::size_t size = pitch_ * height_ * samples_;
   for (std::size_t i = 0; i < size; i += texelSize_) std::memcpy(data_.data() + i, texel, texelSize_);
 }
 
 void Image::clearDepth(float depth) { clear({depth, 0.0f, 0.0f, 1.0f}); }
 
-vec4 Image::readColor(int x, int y) const { return decodeColor(format_, texel(x, y)); }
-float Image::readDepth(int x, int y) const { return decodeDepth(format_, texel(x, y)); }
+vec4 Image::readColor(int x, int y, int sample) const {
+  requireSample("readColor", sample);
+  return decodeColor(format_, texel(x, y, sample));
+}
+float Image::readDepth(int x, int y, int sample) const {
+  requireSample("readDepth", sample);
+  return decodeDepth(format_, texel(x, y, sample));
+}
 
-std::vector<std::uint8_t> Image::readRGBA8() const {
+std::vector<std::uint8_t> Image::readRGBA8(int sample) const {
+  requireSample("readRGBA8", sample);
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
   if (format_ == Format::RGBA8_UNORM || format_ == Format::RGBA8_SRGB) {
-    std::memcpy(out.data(), data_.data(), out.size());
+    std::memcpy(out.data(), texel(0, 0, sample), out.size());
     return out;
   }
   std::size_t i = 0;
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
-      const vec4 c = readColor(x, y);
+      const vec4 c = readColor(x, y, sample);
       for (int ch = 0; ch < 4; ++ch) {
         const float v = std::clamp(c[ch], 0.0f, 1.0f);
         out[i++] = static_cast<std::uint8_t>(std::lrint(std::isnan(c[ch]) ? 0.0f : v * 255.0f));
@@ -50,11 +66,12 @@ std::vector<std::uint8_t> Image::readRGBA8() const {
   return out;
 }
 
-std::vector<float> Image::readFloats() const {
+std::vector<float> Image::readFloats(int sample) const {
+  requireSample("readFloats", sample);
   std::vector<float> out(static_cast<std::size_t>(width_) * height_);
   std::size_t i = 0;
   for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) out[i++] = readColor(x, y).x;
+    for (int x = 0; x < width_; ++x) out[i++] = readColor(x, y, sample).x;
   return out;
 }
 

@@ -9,6 +9,9 @@ namespace softgpu {
 void CommandBuffer::beginRendering(const RenderTarget& target, const ClearValues& clear) {
   if (inRendering_) throw ApiError("beginRendering: rendering has already begun (missing endRendering)");
   inRendering_ = true;
+  renderSamples_ = target.depth ? target.depth->samples() : 1;
+  for (int i = 0; i < target.colorCount && i < kMaxColorAttachments; ++i)
+    if (target.color[i]) renderSamples_ = target.color[i]->samples();
   commands_.push_back(command::BeginRendering{target, clear});
 }
 
@@ -39,6 +42,28 @@ void CommandBuffer::bindIndexBuffer(const Buffer& buffer, IndexType type, std::s
 void CommandBuffer::requireDrawable(const char* what) const {
   if (!inRendering_) throw ApiError(std::string(what) + ": called outside beginRendering/endRendering");
   if (boundPipeline_ == nullptr) throw ApiError(std::string(what) + ": no pipeline is bound");
+  const int samples = boundPipeline_->state().multisample.rasterizationSamples;
+  if (samples != renderSamples_)
+    throw ApiError(std::string(what) + ": the pipeline's multisample.rasterizationSamples is " + std::to_string(samples) +
+                   " but the render target has " + std::to_string(renderSamples_) + " samples");
+}
+
+void CommandBuffer::resolveImage(const Image& source, Image& destination, ResolveMode mode) {
+  const auto fail = [](const std::string& what) { throw ApiError("resolveImage: " + what); };
+  if (inRendering_) fail("called inside beginRendering/endRendering");
+  if (source.samples() < 2) fail("the source has 1 sample (nothing to resolve)");
+  if (destination.samples() != 1)
+    fail("the destination has " + std::to_string(destination.samples()) + " samples, it must have 1");
+  if (source.width() != destination.width() || source.height() != destination.height())
+    fail("the source is " + std::to_string(source.width()) + "x" + std::to_string(source.height()) +
+         ", the destination " + std::to_string(destination.width()) + "x" + std::to_string(destination.height()));
+  if (source.format() != destination.format())
+    fail("the source format " + std::string(formatName(source.format())) + " differs from the destination's " +
+         std::string(formatName(destination.format())));
+  if (static_cast<unsigned>(mode) > static_cast<unsigned>(ResolveMode::Max)) fail("unknown resolve mode");
+  if (!isDepthFormat(source.format()) && mode != ResolveMode::Average && mode != ResolveMode::SampleZero)
+    fail("color images resolve with Average or SampleZero only");
+  commands_.push_back(command::ResolveImage{&source, &destination, mode});
 }
 
 std::uint32_t CommandBuffer::draw(std::uint32_t vertexCount, std::uint32_t instanceCount, std::uint32_t firstVertex,
@@ -61,6 +86,7 @@ void CommandBuffer::reset() {
   uniforms_.reset();
   inRendering_ = false;
   indexBound_ = false;
+  renderSamples_ = 1;
   boundPipeline_ = nullptr;
   boundShaderType_ = typeid(void);
   drawCount_ = 0;

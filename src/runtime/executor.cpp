@@ -6,20 +6,26 @@
 
 #include "pipeline/frontend/draw_frontend.hpp"
 #include "pipeline/raster/tile_backend.hpp"
+#include "resolve.hpp"
 #include "softgpu/error.hpp"
 
 namespace softgpu::detail {
 
 namespace {
 
-/// Checks a render target and returns its size.
-void validateTarget(const RenderTarget& t, int& width, int& height) {
+/// Checks a render target and returns its size and sample count.
+void validateTarget(const RenderTarget& t, int& width, int& height, int& samples) {
   width = height = -1;
   // attachment: the color index, or -1 for depth (names are built only for a message).
   const auto take = [&](const Image* image, int attachment) {
     if (width < 0) {
       width = image->width();
       height = image->height();
+      samples = image->samples();
+    } else if (image->samples() != samples) {
+      const std::string name = attachment < 0 ? "the depth attachment" : "color attachment " + std::to_string(attachment);
+      throw ApiError("beginRendering: " + name + " has " + std::to_string(image->samples()) +
+                     " samples, other attachments have " + std::to_string(samples));
     } else if (image->width() != width || image->height() != height) {
       const std::string name = attachment < 0 ? "the depth attachment" : "color attachment " + std::to_string(attachment);
       throw ApiError("beginRendering: " + name + " is " + std::to_string(image->width()) + "x" +
@@ -70,12 +76,12 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
   const void* uniforms = nullptr;
   std::array<VertexStream, kMaxVertexBindings> streams{};
   IndexSource indices;
-  int width = 0, height = 0;
+  int width = 0, height = 0, samples = 1;
   std::uint32_t drawIndex = 0;
 
   for (const Command& c : commands.commands()) {
     if (const auto* begin = std::get_if<command::BeginRendering>(&c)) {
-      validateTarget(begin->target, width, height);
+      validateTarget(begin->target, width, height, samples);
       pass = begin;
       bins_.configure(width, height, tileSize_);
     } else if (std::holds_alternative<command::EndRendering>(c)) {
@@ -83,6 +89,10 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       runBackend(*pass, drawStatistics);
       timings.backendMs += millisecondsSince(start);
       pass = nullptr;
+    } else if (const auto* resolve = std::get_if<command::ResolveImage>(&c)) {
+      const Clock::time_point start = Clock::now();
+      resolveImage(*resolve, pool_);
+      timings.backendMs += millisecondsSince(start);
     } else if (const auto* bind = std::get_if<command::BindPipeline>(&c)) {
       pipeline = bind->pipeline;
       uniforms = pipeline->initialShader();
@@ -118,6 +128,9 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
   attachments.color = pass.target.color;
   attachments.colorCount = pass.target.colorCount;
   attachments.depth = pass.target.depth;
+  const Image* first = pass.target.colorCount > 0 ? pass.target.color[0] : pass.target.depth;
+  attachments.samples = first->samples();
+  attachments.height = first->height();
   pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
     renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker]);
   });

@@ -43,17 +43,20 @@ long allocationsDuring(MeshRenderer& renderer, int frames) {
 TEST(PipelineAllocation, SteadyStateFramesDoNotAllocate) {
   for (const int threads : {1, 2}) {
     for (const ShadingMode mode : {ShadingMode::Phong, ShadingMode::Id, ShadingMode::Gouraud}) {
-      Device device(DeviceOptions{.threads = threads});
-      const Mesh mesh = makeTeapot(8);
-      MeshRenderSettings settings;
-      settings.width = 320;
-      settings.height = 200;
-      settings.shading = mode;
-      settings.camera = frameBounds(computeBounds(mesh));
-      MeshRenderer renderer(device, mesh, settings);
-      allocationsDuring(renderer, 3);  // warm-up: arenas, bins and command storage grow here
-      EXPECT_EQ(allocationsDuring(renderer, 5), 0)
-          << "threads " << threads << ", mode " << shadingModeName(mode);
+      for (const int samples : {1, 4}) {  // 4: multisampled rendering and its resolve
+        Device device(DeviceOptions{.threads = threads});
+        const Mesh mesh = makeTeapot(8);
+        MeshRenderSettings settings;
+        settings.width = 320;
+        settings.height = 200;
+        settings.shading = mode;
+        settings.samples = samples;
+        settings.camera = frameBounds(computeBounds(mesh));
+        MeshRenderer renderer(device, mesh, settings);
+        allocationsDuring(renderer, 3);  // warm-up: arenas, bins and command storage grow here
+        EXPECT_EQ(allocationsDuring(renderer, 5), 0)
+            << "threads " << threads << ", mode " << shadingModeName(mode) << ", samples " << samples;
+      }
     }
   }
 }

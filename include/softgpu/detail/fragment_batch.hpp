@@ -18,12 +18,16 @@ struct QuadBatch {
   int count = 0;
   std::array<std::int32_t, kQuadsPerBatch> x{}, y{};          ///< top-left pixel of each quad
   std::array<std::uint8_t, kQuadsPerBatch> coverage{};        ///< bit 2 * dy + dx per covered pixel
+  /// Multisampled targets only: the quad's coverage bits per sample (coverage = their union).
+  std::array<std::array<std::uint8_t, kQuadsPerBatch>, kMaxSamples> sampleCoverage{};
 };
 
 struct AttachmentSet {
   std::array<Image*, kMaxColorAttachments> color{};
   int colorCount = 0;
   Image* depth = nullptr;
+  int samples = 1;  ///< of every attachment
+  int height = 0;   ///< of every attachment: the rows of one sample plane
 };
 
 /// Fragment counts a backend worker accumulates for one draw.

@@ -12,12 +12,9 @@
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/quad_access.hpp"
+#include "softgpu/detail/varying_interpolation.hpp"
 
 namespace softgpu::detail {
-
-inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& dy) {
-  return p.a * dx + p.b * dy + p.c;
-}
 
 // flatten: the shader and the lane math (std::experimental::simd's helpers, normalize, ...)
 // are inlined into the kernel; without it g++ leaves some as calls passing whole vectors.
@@ -25,7 +22,6 @@ template <class S>
 [[gnu::flatten]] void shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                     FragmentCounters& counters) {
   using VaryingsF = typename S::template Varyings<Lanes>;
-  constexpr int kFloats = varyingFloatCount<S>();
   constexpr bool kEarlyDepth = !shaderWritesDepth<S>() && !shaderMayDiscard<S>();
   const DrawContext& draw = *prim.draw;
   const S& shader = *static_cast<const S*>(draw.shader);
@@ -47,30 +43,7 @@ template <class S>
 
   FragmentInput<Lanes, VaryingsF> in{};
   const Lanes invW = evaluatePlane(prim.invW, dx, dy);
-  if constexpr (kFloats > 0) {
-    const Lanes w = 1.0f / invW;
-    const Lanes b1 = evaluatePlane(prim.perspB1, dx, dy) * w;
-    const Lanes b2 = evaluatePlane(prim.perspB2, dx, dy) * w;
-    Lanes l1 = b1, l2 = b2;
-    constexpr bool kAnyLinear = [] {
-      for (int k = 0; k < kFloats; ++k)
-        if (interpolationOf<S>(k) == Interpolation::NoPerspective) return true;
-      return false;
-    }();
-    if constexpr (kAnyLinear) {
-      l1 = evaluatePlane(prim.linearB1, dx, dy);
-      l2 = evaluatePlane(prim.linearB2, dx, dy);
-    }
-    static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
-    Lanes* v = reinterpret_cast<Lanes*>(&in.varyings);
-    const float* a = prim.attributes;
-    [&]<int... K>(std::integer_sequence<int, K...>) {
-      ((v[K] = interpolationOf<S>(K) == Interpolation::NoPerspective
-                   ? a[K] + l1 * a[kFloats + K] + l2 * a[2 * kFloats + K]
-                   : a[K] + b1 * a[kFloats + K] + b2 * a[2 * kFloats + K]),
-       ...);
-    }(std::make_integer_sequence<int, kFloats>{});
-  }
+  interpolateVaryings<S>(prim, dx, dy, invW, in.varyings);
   in.fragCoord = {px, py, depth, invW};
   in.frontFacing = prim.frontFacing;
   in.primitiveId = prim.primitiveId;

@@ -47,6 +47,9 @@ struct MeshRenderSettings {
   vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
   /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
   bool clipSpace = false;
+  /// Samples per pixel (1, 2, 4, 8 or 16): above 1 the frame renders multisampled and is
+  /// resolved (color and depth averaged) into color() and depth().
+  int samples = 1;
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.

@@ -63,12 +63,15 @@ WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
           invW};
 }
 
-/// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last].
-void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int32_t& last) {
-  const std::int64_t half = kSubpixelScale / 2;
-  // ceil((lo - half) / 256) and floor((hi - half) / 256) with floor division for negatives.
+/// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last]; with
+/// `anySample`, the pixels whose area [256 i, 256 i + 255] meets [lo, hi] (multisampling:
+/// samples lie anywhere in the pixel).
+void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int32_t& last, bool anySample = false) {
+  const std::int64_t half = anySample ? 0 : kSubpixelScale / 2;
+  const std::int64_t reach = anySample ? kSubpixelScale - 1 : 0;
+  // ceil((lo - reach - half) / 256) and floor((hi - half) / 256) with floor division for negatives.
   const auto floorDiv = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-  first = static_cast<std::int32_t>(-floorDiv(-(lo - half), kSubpixelScale));
+  first = static_cast<std::int32_t>(-floorDiv(-(lo - reach - half), kSubpixelScale));
   last = static_cast<std::int32_t>(floorDiv(hi - half, kSubpixelScale));
 }
 
@@ -136,8 +139,9 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
   }
 
   std::int32_t x0, x1, y0, y1;
-  sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1);
-  sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1);
+  const bool anySample = draw.state->multisample.rasterizationSamples > 1;
+  sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1, anySample);
+  sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1, anySample);
   setBounds(out, x0, x1, y0, y1, vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
 

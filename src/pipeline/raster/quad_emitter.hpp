@@ -17,22 +17,43 @@ class QuadEmitter {
  public:
   QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters)
       : primitive_(primitive), attachments_(attachments), counters_(counters),
-        kernel_(primitive.draw->kernels->fragment) {}
+        kernel_(primitive.draw->kernels->fragment), samples_(attachments.samples) {}
   ~QuadEmitter() { flush(); }
   QuadEmitter(const QuadEmitter&) = delete;
   QuadEmitter& operator=(const QuadEmitter&) = delete;
 
-  /// Queues every non-empty quad of the block whose top-left pixel is (x, y).
+  int samples() const { return samples_; }
+
+  /// Queues every non-empty quad of the block whose top-left pixel is (x, y); on a
+  /// multisampled target the covered pixels have all their samples covered.
   void emitBlock(std::int32_t x, std::int32_t y, BlockMask mask) {
     while (mask) {
       const int bit = std::countr_zero(mask);
       const int qx = (bit & 7) >> 1, qy = bit >> 4;  // the quad of this pixel
       const int base = qy * 16 + qx * 2;             // bit of the quad's top-left pixel
-      const std::uint8_t quad = static_cast<std::uint8_t>(((mask >> base) & 3) | (((mask >> (base + 8)) & 3) << 2));
-      mask &= ~((BlockMask{3} << base) | (BlockMask{3} << (base + 8)));
+      const std::uint8_t quad = quadBits(mask, base);
+      mask &= ~quadMask(base);
       batch_.x[batch_.count] = x + qx * 2;
       batch_.y[batch_.count] = y + qy * 2;
       batch_.coverage[batch_.count] = quad;
+      if (samples_ > 1)
+        for (int s = 0; s < samples_; ++s) batch_.sampleCoverage[s][batch_.count] = quad;
+      if (++batch_.count == kQuadsPerBatch) flush();
+    }
+  }
+
+  /// Multisampled targets: queues the quads of a block from one coverage mask per sample
+  /// plane (planes[s] bit = pixel whose sample s is covered); `pixels` is their union.
+  void emitSampleBlock(std::int32_t x, std::int32_t y, BlockMask pixels, const BlockMask* planes) {
+    while (pixels) {
+      const int bit = std::countr_zero(pixels);
+      const int qx = (bit & 7) >> 1, qy = bit >> 4;
+      const int base = qy * 16 + qx * 2;
+      batch_.coverage[batch_.count] = quadBits(pixels, base);
+      pixels &= ~quadMask(base);
+      for (int s = 0; s < samples_; ++s) batch_.sampleCoverage[s][batch_.count] = quadBits(planes[s], base);
+      batch_.x[batch_.count] = x + qx * 2;
+      batch_.y[batch_.count] = y + qy * 2;
       if (++batch_.count == kQuadsPerBatch) flush();
     }
   }
@@ -44,10 +65,17 @@ class QuadEmitter {
   }
 
  private:
+  /// The 4 coverage bits (2 * dy + dx) of the quad whose top-left pixel is bit `base`.
+  static std::uint8_t quadBits(BlockMask mask, int base) {
+    return static_cast<std::uint8_t>(((mask >> base) & 3) | (((mask >> (base + 8)) & 3) << 2));
+  }
+  static BlockMask quadMask(int base) { return (BlockMask{3} << base) | (BlockMask{3} << (base + 8)); }
+
   const RasterPrimitive& primitive_;
   const AttachmentSet& attachments_;
   FragmentCounters& counters_;
   FragmentKernel kernel_;
+  int samples_;
   QuadBatch batch_;
 };
 

@@ -9,6 +9,9 @@ namespace softgpu::detail {
 
 /// Triangles: edge functions tested per block (reject / accept whole / per pixel).
 void rasterizeTriangle(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
+/// Triangles on a multisampled target: the same edge functions at each standard sample
+/// location (triangle_sample_raster.cpp); rasterizeTriangle forwards there.
+void rasterizeTriangleSamples(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
 /// Lines, one pixel wide: x-major lines get one fragment per pixel column whose center lies
 /// in [min x, max x) of the segment, at the row floor(y(center)); y-major lines likewise by
 /// rows. The half-open span keeps connected strips from drawing shared vertices twice.

@@ -14,10 +14,13 @@ void clearRect(Image& image, const Rect& r, const vec4& value) {
   const std::size_t bpp = bytesPerTexel(image.format());
   std::byte texel[16];
   encodeColor(image.format(), value, texel);
-  // Fill the first row texel by texel, then copy that row: one memcpy per row.
+  // Fill the first row texel by texel, then copy that row: one memcpy per row (of every
+  // sample plane).
   std::byte* first = image.texel(r.x, r.y);
   for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
-  for (int y = r.y + 1; y < r.y + r.height; ++y) std::memcpy(image.texel(r.x, y), first, r.width * bpp);
+  for (int s = 0; s < image.samples(); ++s)
+    for (int y = r.y; y < r.y + r.height; ++y)
+      if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
 }
 
 }  // namespace

@@ -1,0 +1,133 @@
+// The fragment stage on a multisampled target (Vulkan 28.4 "Multisampling" through 29.4
+// "Multisample Coverage"), instantiated for a shader type next to the 1-sample kernel
+// (fragment_kernel.hpp, which stays as it is). Per batch: the per-sample coverage ANDed
+// with the sample mask; the shader once per pixel at its center (any sample covered) or,
+// with sample shading, once per covered sample at the sample's position; then per sample
+// plane: depth at the sample position, discard, alpha to coverage, the depth test and the
+// color write, each on whole SIMD vectors through the plane-level functions.
+#pragma once
+
+#include <array>
+
+#include "softgpu/detail/color_output.hpp"
+#include "softgpu/detail/depth_stencil_test.hpp"
+#include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/sample_coverage.hpp"
+#include "softgpu/detail/varying_interpolation.hpp"
+
+namespace softgpu::detail {
+
+/// One shader invocation per lane at window position (x, y) = ref + (dx, dy).
+template <class S>
+FragmentOutput<Lanes, shaderColorOutputs<S>()> runFragmentShader(const S& shader, const RasterPrimitive& prim,
+                                                                  const Lanes& x, const Lanes& y, const Lanes& dx,
+                                                                  const Lanes& dy, const Lanes& depth, int sampleId,
+                                                                  vec2 samplePosition) {
+  FragmentInput<Lanes, typename S::template Varyings<Lanes>> in{};
+  const Lanes invW = evaluatePlane(prim.invW, dx, dy);
+  interpolateVaryings<S>(prim, dx, dy, invW, in.varyings);
+  in.fragCoord = {x, y, depth, invW};
+  in.frontFacing = prim.frontFacing;
+  in.primitiveId = prim.primitiveId;
+  in.sampleId = sampleId;
+  in.samplePosition = samplePosition;
+  FragmentOutput<Lanes, shaderColorOutputs<S>()> out{};
+  out.depth = depth;
+  shader.fragment(in, out);
+  return out;
+}
+
+template <class S>
+[[gnu::flatten]] void shadeQuadBatchMultisample(const RasterPrimitive& prim, const QuadBatch& batch,
+                                                const AttachmentSet& attachments, FragmentCounters& counters) {
+  constexpr bool kShaderAllowsEarlyDepth = !shaderWritesDepth<S>() && !shaderMayDiscard<S>();
+  const DrawContext& draw = *prim.draw;
+  const S& shader = *static_cast<const S*>(draw.shader);
+  const PipelineState& state = *draw.state;
+  const MultisampleState& ms = state.multisample;
+  const int samples = attachments.samples;
+  const int rows = attachments.height;
+  const SampleLocations& locations = standardSampleLocations(samples);
+  // Alpha to coverage needs the shader's alpha before any depth write.
+  const bool early = kShaderAllowsEarlyDepth && !ms.alphaToCoverageEnable;
+  const Lanes minDepth(prim.minDepth), maxDepth(prim.maxDepth);
+
+  const LaneLayout layout(batch);
+  const LaneInts xi(layout.x.data(), stdx::vector_aligned), yi(layout.y.data(), stdx::vector_aligned);
+  const Lanes px = stdx::static_simd_cast<Lanes>(xi) + 0.5f;
+  const Lanes py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
+  const Lanes dx = px - prim.refX, dy = py - prim.refY;
+  const auto offsetOf = [&](int s) {
+    return vec2{locations.at[s].x / 16.0f - 0.5f, locations.at[s].y / 16.0f - 0.5f};
+  };
+  const auto sampleDepth = [&](vec2 o) { return clamp(evaluatePlane(prim.depth, dx + o.x, dy + o.y), minDepth, maxDepth); };
+
+  std::array<LaneMask, kMaxSamples> covered;
+  LaneMask anyCovered(false);
+  for (int s = 0; s < samples; ++s) {
+    covered[s] = (ms.sampleMask >> s) & 1u ? SamplePlane(batch, s, samples, rows).covered() : LaneMask(false);
+    anyCovered = anyCovered || covered[s];
+  }
+  if (none(anyCovered)) return;
+
+  if (shadesPerSample(ms, samples)) {
+    for (int s = 0; s < samples; ++s) {
+      if (none(covered[s])) continue;
+      const SamplePlane plane(batch, s, samples, rows);
+      const vec2 o = offsetOf(s);
+      const Lanes depth = sampleDepth(o);
+      LaneMask live = covered[s];
+      if (early) {
+        live = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, depth, live);
+        if (none(live)) continue;
+      }
+      const auto out = runFragmentShader(shader, prim, px + o.x, py + o.y, dx + o.x, dy + o.y, depth, s,
+                                         vec2{o.x + 0.5f, o.y + 0.5f});
+      counters.fragmentsShaded += static_cast<std::uint64_t>(stdx::popcount(live));
+      if (!early) {
+        live = live && !out.discarded;
+        if (ms.alphaToCoverageEnable) live = live && alphaToCoverageLanes(out.color[0].w, s, samples);
+        const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : depth;
+        live = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, finalDepth, live);
+      }
+      counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
+      if (any(live)) writeColorLanes(attachments, state, out.color, plane.batch, plane.layout, live);
+    }
+    return;
+  }
+
+  // Once per pixel: early depth per sample first, the shader at the pixel center, then the
+  // remaining tests and the writes per sample.
+  LaneMask live = anyCovered;
+  if (early) {
+    live = LaneMask(false);
+    for (int s = 0; s < samples; ++s) {
+      if (none(covered[s])) continue;
+      const SamplePlane plane(batch, s, samples, rows);
+      covered[s] = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, sampleDepth(offsetOf(s)),
+                                  covered[s]);
+      live = live || covered[s];
+    }
+    if (none(live)) return;
+  }
+  const auto out = runFragmentShader(shader, prim, px, py, dx, dy, sampleDepth({0.0f, 0.0f}), 0, vec2{0.5f, 0.5f});
+  counters.fragmentsShaded += static_cast<std::uint64_t>(stdx::popcount(live));
+  LaneMask passed(false);
+  for (int s = 0; s < samples; ++s) {
+    if (none(covered[s])) continue;
+    const SamplePlane plane(batch, s, samples, rows);
+    LaneMask m = covered[s];
+    if (!early) {
+      m = m && !out.discarded;
+      if (ms.alphaToCoverageEnable) m = m && alphaToCoverageLanes(out.color[0].w, s, samples);
+      // A shader-written depth is the fragment's: the same for all of its samples.
+      const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : sampleDepth(offsetOf(s));
+      m = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, finalDepth, m);
+    }
+    passed = passed || m;
+    if (any(m)) writeColorLanes(attachments, state, out.color, plane.batch, plane.layout, m);
+  }
+  counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(passed));
+}
+
+}  // namespace softgpu::detail

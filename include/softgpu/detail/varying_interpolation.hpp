@@ -1,0 +1,49 @@
+// Interpolation of a primitive's varyings at the lanes' window positions, from its planes
+// (see RasterPrimitive): perspective-correct, noperspective or flat per float. Shared by the
+// 1-sample fragment kernel and the multisample one (which may interpolate at sample positions).
+#pragma once
+
+#include <utility>
+
+#include "softgpu/detail/raster_primitive.hpp"
+#include "softgpu/math/lanes.hpp"
+#include "softgpu/shader.hpp"
+
+namespace softgpu::detail {
+
+inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& dy) {
+  return p.a * dx + p.b * dy + p.c;
+}
+
+/// Fills `varyings` at positions (refX + dx, refY + dy); invW is the invW plane there.
+template <class S, class VaryingsF>
+void interpolateVaryings(const RasterPrimitive& prim, const Lanes& dx, const Lanes& dy, const Lanes& invW,
+                         VaryingsF& varyings) {
+  constexpr int kFloats = varyingFloatCount<S>();
+  if constexpr (kFloats > 0) {
+    const Lanes w = 1.0f / invW;
+    const Lanes b1 = evaluatePlane(prim.perspB1, dx, dy) * w;
+    const Lanes b2 = evaluatePlane(prim.perspB2, dx, dy) * w;
+    Lanes l1 = b1, l2 = b2;
+    constexpr bool kAnyLinear = [] {
+      for (int k = 0; k < kFloats; ++k)
+        if (interpolationOf<S>(k) == Interpolation::NoPerspective) return true;
+      return false;
+    }();
+    if constexpr (kAnyLinear) {
+      l1 = evaluatePlane(prim.linearB1, dx, dy);
+      l2 = evaluatePlane(prim.linearB2, dx, dy);
+    }
+    static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
+    Lanes* v = reinterpret_cast<Lanes*>(&varyings);
+    const float* a = prim.attributes;
+    [&]<int... K>(std::integer_sequence<int, K...>) {
+      ((v[K] = interpolationOf<S>(K) == Interpolation::NoPerspective
+                   ? a[K] + l1 * a[kFloats + K] + l2 * a[2 * kFloats + K]
+                   : a[K] + b1 * a[kFloats + K] + b2 * a[2 * kFloats + K]),
+       ...);
+    }(std::make_integer_sequence<int, kFloats>{});
+  }
+}
+
+}  // namespace softgpu::detail

@@ -1,0 +1,85 @@
+// Triangle coverage on a multisampled target (Vulkan 28.4 "Multisampling", 28.7.1
+// "Basic Polygon Rasterization"): the edge functions of the 1-sample path, evaluated at
+// every standard sample location of a pixel instead of its center. Sample positions are
+// multiples of 1/16 pixel, so in the 1/256 grid the edge values stay exact integers and the
+// top-left rule folded into edgeC applies per sample unchanged. Blocks are still rejected
+// or accepted whole, against the box that holds all of the block's samples.
+#include <algorithm>
+
+#include "block_coverage.hpp"
+#include "rasterizers.hpp"
+#include "softgpu/detail/sample_locations.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+constexpr std::int64_t kPixel = 256;         // one pixel in 1/256 units
+constexpr std::int64_t kSampleUnit = 16;     // one sample-location unit (1/16 pixel) in 1/256 units
+
+/// min and max of a * v over v in [lo, hi].
+void extremes(std::int64_t a, std::int64_t lo, std::int64_t hi, std::int64_t& mn, std::int64_t& mx) {
+  mn = std::min(a * lo, a * hi);
+  mx = std::max(a * lo, a * hi);
+}
+
+}  // namespace
+
+void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
+  const std::int32_t minX = std::max(t.minX, tile.x), maxX = std::min(t.maxX, tile.x + tile.width - 1);
+  const std::int32_t minY = std::max(t.minY, tile.y), maxY = std::min(t.maxY, tile.y + tile.height - 1);
+  if (minX > maxX || minY > maxY) return;
+  const SampleLocations& locations = standardSampleLocations(emitter.samples());
+  const int samples = locations.count;
+
+  // Per sample, each edge's value at the sample minus its value at the pixel's corner.
+  std::int64_t sampleDelta[kMaxSamples][3];
+  std::int64_t loX = kPixel, hiX = 0, loY = kPixel, hiY = 0;  // the samples' box within a pixel
+  for (int s = 0; s < samples; ++s) {
+    const std::int64_t sx = locations.at[s].x * kSampleUnit, sy = locations.at[s].y * kSampleUnit;
+    for (int e = 0; e < 3; ++e) sampleDelta[s][e] = t.edgeA[e] * sx + t.edgeB[e] * sy;
+    loX = std::min(loX, sx), hiX = std::max(hiX, sx), loY = std::min(loY, sy), hiY = std::max(hiY, sy);
+  }
+  const std::int64_t stepX[3] = {t.edgeA[0] * kPixel, t.edgeA[1] * kPixel, t.edgeA[2] * kPixel};
+  const std::int64_t stepY[3] = {t.edgeB[0] * kPixel, t.edgeB[1] * kPixel, t.edgeB[2] * kPixel};
+  // The samples of a block lie less than 8 pixels apart on each axis.
+  const bool lanes = offsetsFit32(stepX, stepY, kBlockSize);
+  BlockOffsets offsets;
+  if (lanes) makeOffsets(stepX, stepY, offsets);
+  const std::int64_t boxHiX = (kBlockSize - 1) * kPixel + hiX, boxHiY = (kBlockSize - 1) * kPixel + hiY;
+
+  BlockMask planes[kMaxSamples];
+  for (std::int32_t by = minY & ~(kBlockSize - 1); by <= maxY; by += kBlockSize) {
+    for (std::int32_t bx = minX & ~(kBlockSize - 1); bx <= maxX; bx += kBlockSize) {
+      std::int64_t corner[3];
+      bool crosses[3];
+      bool rejected = false, inside = true;
+      for (int e = 0; e < 3; ++e) {
+        corner[e] = t.edgeA[e] * (bx * kPixel) + t.edgeB[e] * (by * kPixel) + t.edgeC[e];
+        std::int64_t xMin, xMax, yMin, yMax;
+        extremes(t.edgeA[e], loX, boxHiX, xMin, xMax);
+        extremes(t.edgeB[e], loY, boxHiY, yMin, yMax);
+        const std::int64_t lo = corner[e] + xMin + yMin, hi = corner[e] + xMax + yMax;
+        if (hi < 0) rejected = true;
+        crosses[e] = lo < 0;
+        if (lo < 0) inside = false;
+      }
+      if (rejected) continue;
+      const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
+      if (inside) {
+        emitter.emitBlock(bx, by, bounds);
+        continue;
+      }
+      BlockMask pixels = 0;
+      for (int s = 0; s < samples; ++s) {
+        const std::int64_t origin[3] = {corner[0] + sampleDelta[s][0], corner[1] + sampleDelta[s][1],
+                                        corner[2] + sampleDelta[s][2]};
+        planes[s] = (lanes ? coverLanes(origin, crosses, offsets) : coverScalar(origin, stepX, stepY)) & bounds;
+        pixels |= planes[s];
+      }
+      if (pixels) emitter.emitSampleBlock(bx, by, pixels, planes);
+    }
+  }
+}
+
+}  // namespace softgpu::detail
