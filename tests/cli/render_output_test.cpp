@@ -112,6 +112,40 @@ TEST_F(CliTest, IdModeGivesIdOneExactlyInsideAClipSpaceTriangle) {
   EXPECT_GT(outside, 3000);
 }
 
+// --msaa 4: a white unlit triangle resolves to the levels k/4 of 255 (0, 64, 128, 191, 255),
+// differs from the 1-sample image only within a pixel of an edge, and has partial pixels there.
+TEST_F(CliTest, MsaaResolvesEdgesToSampleFractions) {
+  constexpr int kSize = 64;
+  const auto render = [&](const std::string& msaa) {
+    const RunResult r = run({"render", dataFile("clip_triangle.obj"), "--clip-space", "--shading", "unlit", "--size",
+                             "64x64", "--msaa", msaa, "-o", "msaa" + msaa + ".png"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return readPng(dir / ("msaa" + msaa + ".png"));
+  };
+  const RgbImage one = render("1"), four = render("4");
+  ASSERT_EQ(four.width, kSize);
+  int partial = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double px = (x + 0.5) / kSize * 2.0 - 1.0, py = 1.0 - (y + 0.5) / kSize * 2.0;
+      double nearest = INFINITY;
+      for (int i = 0; i < 3; ++i) {
+        const auto& a = kClipTriangle[i];
+        const auto& b = kClipTriangle[(i + 1) % 3];
+        const double ex = b[0] - a[0], ey = b[1] - a[1];
+        nearest = std::min(nearest, std::abs((ex * (py - a[1]) - ey * (px - a[0])) / std::hypot(ex, ey) * (kSize / 2.0)));
+      }
+      const int v = four.at(x, y)[0];
+      EXPECT_TRUE(v == 0 || v == 64 || v == 128 || v == 191 || v == 255) << "pixel " << x << "," << y << ": " << v;
+      // Samples lie within the pixel, at most 0.71 px from its center.
+      if (nearest > 0.75) {
+        EXPECT_EQ(v, one.at(x, y)[0]) << "pixel " << x << "," << y;
+      }
+      partial += v > 0 && v < 255;
+    }
+  EXPECT_GT(partial, 40);
+}
+
 TEST_F(CliTest, ClipSpaceFourthComponentIsW) {
   const auto render = [this](const std::string& model, const std::string& out) {
     const RunResult r =
