@@ -20,14 +20,12 @@ std::uint32_t roundedQuotient(std::uint32_t sum, std::uint32_t n) {
 
 void averageRowRGBA8(const Image& src, Image& dst, int y) {
   const int samples = src.samples();
-  for (int x = 0; x < src.width(); ++x) {
-    std::uint32_t sum[4] = {0, 0, 0, 0};
-    for (int s = 0; s < samples; ++s) {
-      const std::byte* t = src.texel(x, y, s);
-      for (int c = 0; c < 4; ++c) sum[c] += static_cast<std::uint32_t>(t[c]);
-    }
-    std::byte* out = dst.texel(x, y);
-    for (int c = 0; c < 4; ++c) out[c] = static_cast<std::byte>(roundedQuotient(sum[c], samples));
+  const std::size_t bytes = static_cast<std::size_t>(src.width()) * 4;
+  std::byte* out = dst.texel(0, y);
+  for (std::size_t i = 0; i < bytes; ++i) {
+    std::uint32_t sum = 0;
+    for (int s = 0; s < samples; ++s) sum += static_cast<std::uint32_t>(src.texel(0, y, s)[i]);
+    out[i] = static_cast<std::byte>(roundedQuotient(sum, samples));
   }
 }
 
@@ -44,10 +42,16 @@ void resolveRowColor(const Image& src, Image& dst, int y) {
 void resolveRowDepth(const Image& src, Image& dst, int y, ResolveMode mode) {
   const int samples = src.samples();
   const Format f = src.format();
+  const auto sampleDepth = [&](int x, int s) {
+    if (f != Format::D32_FLOAT) return decodeDepth(f, src.texel(x, y, s));
+    float d;
+    std::memcpy(&d, src.texel(x, y, s), sizeof d);
+    return d;
+  };
   for (int x = 0; x < src.width(); ++x) {
-    float v = decodeDepth(f, src.texel(x, y, 0));
+    float v = sampleDepth(x, 0);
     for (int s = 1; s < samples; ++s) {
-      const float d = decodeDepth(f, src.texel(x, y, s));
+      const float d = sampleDepth(x, s);
       if (mode == ResolveMode::Average) v += d;
       else if (mode == ResolveMode::Min) v = std::min(v, d);
       else v = std::max(v, d);

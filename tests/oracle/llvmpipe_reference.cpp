@@ -9,6 +9,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -39,6 +40,11 @@ void main() {
 constexpr const char* kCountFragmentShader = R"(#version 330 core
 out vec4 color;
 void main() { color = vec4(1.0 / 255.0); })";
+
+// Multisampled coverage: every covered sample white, so the resolve gives 255 k / N.
+constexpr const char* kWhiteFragmentShader = R"(#version 330 core
+out vec4 color;
+void main() { color = vec4(1.0); })";
 
 // Where softgpu's viewport sits in llvmpipe's canvas, and how clip positions move there.
 struct CanvasMapping {
@@ -136,13 +142,14 @@ void throwOnGlError(const char* where) {
 }  // namespace
 
 struct LlvmpipeReference::DrawRequest {
-  enum class Pass { Ids, Counts };
+  enum class Pass { Ids, Counts, White };
   const std::vector<ClipPosition>& positions;
   const std::vector<std::uint32_t>& indices;
   CanvasMapping mapping;
   ClipDepthRange clipDepth;
   Pass pass;
   bool depthTest;
+  int samples = 1;  ///< above 1: drawn into a multisample canvas and resolved by a blit
 };
 
 struct LlvmpipeReference::Context {
@@ -153,10 +160,16 @@ struct LlvmpipeReference::Context {
   std::string renderer;
   GLint maxCanvasSize = 0;
   PFNGLCLIPCONTROLPROC clipControl = nullptr;
-  GLuint idProgram = 0, countProgram = 0;
+  GLuint idProgram = 0, countProgram = 0, whiteProgram = 0;
   GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0;
   GLuint framebuffer = 0, colorBuffer = 0, depthBuffer = 0;
   int canvasWidth = 0, canvasHeight = 0;
+  // The multisample canvas (created on first use) and the entry points it needs, looked up
+  // like glClipControl.
+  GLuint msFramebuffer = 0, msColorBuffer = 0;
+  int msWidth = 0, msHeight = 0, msSamples = 0;
+  PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC storageMultisample = nullptr;
+  PFNGLBLITFRAMEBUFFERPROC blitFramebuffer = nullptr;
 
   Context() {
     // Core profile 3.3 as lpref uses; Mesa 22.3 returns a 4.5 core context for it. The
@@ -194,6 +207,7 @@ struct LlvmpipeReference::Context {
     maxCanvasSize = std::min({maxCanvasSize, maxViewport[0], maxViewport[1]});
     idProgram = linkProgram(kIdFragmentShader);
     countProgram = linkProgram(kCountFragmentShader);
+    whiteProgram = linkProgram(kWhiteFragmentShader);
     glGenVertexArrays(1, &vertexArray);
     glGenBuffers(1, &vertexBuffer);
     glGenBuffers(1, &indexBuffer);
@@ -233,6 +247,40 @@ struct LlvmpipeReference::Context {
     throwOnGlError("while sizing the canvas");
     canvasWidth = width;
     canvasHeight = height;
+  }
+
+  // An RGBA8 canvas with `samples` samples (no depth: coverage only), bound for drawing.
+  void ensureMultisampleCanvas(int width, int height, int samples) {
+    if (!storageMultisample) {
+      storageMultisample = reinterpret_cast<PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC>(
+          OSMesaGetProcAddress("glRenderbufferStorageMultisample"));
+      blitFramebuffer = reinterpret_cast<PFNGLBLITFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBlitFramebuffer"));
+      if (!storageMultisample || !blitFramebuffer)
+        throw OracleUnavailable("llvmpipe oracle: no glRenderbufferStorageMultisample / glBlitFramebuffer");
+      glGenFramebuffers(1, &msFramebuffer);
+      glGenRenderbuffers(1, &msColorBuffer);
+    }
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples > maxSamples)
+      throw OracleUnavailable("llvmpipe oracle: " + std::to_string(samples) + " samples requested, GL_MAX_SAMPLES is " +
+                              std::to_string(maxSamples));
+    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer);
+    if (width == msWidth && height == msHeight && samples == msSamples) return;
+    glBindRenderbuffer(GL_RENDERBUFFER, msColorBuffer);
+    storageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColorBuffer);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw OracleUnavailable("llvmpipe oracle: multisample framebuffer incomplete");
+    GLint got = 0;
+    glGetIntegerv(GL_SAMPLES, &got);
+    if (got != samples)
+      throw OracleUnavailable("llvmpipe oracle: asked for " + std::to_string(samples) + " samples, got " +
+                              std::to_string(got));
+    throwOnGlError("while sizing the multisample canvas");
+    msWidth = width;
+    msHeight = height;
+    msSamples = samples;
   }
 };
 
@@ -275,6 +323,22 @@ std::vector<std::uint8_t> LlvmpipeReference::renderTriangleCoverageCounts(
   return counts;
 }
 
+std::vector<std::uint8_t> LlvmpipeReference::renderTriangleSampleCoverage(
+    const std::vector<ClipPosition>& clipPositions, const std::vector<std::uint32_t>& indices, int width, int height,
+    int samples, const CoverageRenderOptions& options) {
+  validateArguments(clipPositions, indices, width, height, options.margin);
+  if (samples < 2) throw std::invalid_argument("llvmpipe oracle: sample coverage needs 2 or more samples");
+  const CanvasMapping mapping{width, height, options.margin, options.mirrorForTopLeftRule};
+  DrawRequest request{clipPositions, indices, mapping, options.clipDepth, DrawRequest::Pass::White,
+                      /*depthTest=*/false};
+  request.samples = samples;
+  const std::vector<std::uint8_t> rgba = drawRgba(request);
+  std::vector<std::uint8_t> counts(static_cast<std::size_t>(width) * height);
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    counts[i] = static_cast<std::uint8_t>(std::lround(rgba[4 * i] * samples / 255.0));
+  return counts;
+}
+
 std::size_t LlvmpipeReference::trianglesClippedByCanvas(const std::vector<ClipPosition>& clipPositions,
                                                         const std::vector<std::uint32_t>& indices, int width,
                                                         int height, int margin) {
@@ -296,6 +360,8 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
   const CanvasMapping& mapping = request.mapping;
   const int canvasWidth = mapping.canvasWidth(), canvasHeight = mapping.canvasHeight();
   ctx.ensureCanvas(canvasWidth, canvasHeight);
+  const bool multisampled = request.samples > 1;
+  if (multisampled) ctx.ensureMultisampleCanvas(canvasWidth, canvasHeight, request.samples);
 
   std::vector<ClipPosition> canvasPositions;
   canvasPositions.reserve(request.positions.size());
@@ -312,7 +378,8 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
                request.indices.data(), GL_STREAM_DRAW);
 
   const bool ids = request.pass == DrawRequest::Pass::Ids;
-  glUseProgram(ids ? ctx.idProgram : ctx.countProgram);
+  const bool white = request.pass == DrawRequest::Pass::White;
+  glUseProgram(ids ? ctx.idProgram : white ? ctx.whiteProgram : ctx.countProgram);
   glViewport(0, 0, canvasWidth, canvasHeight);
   glDepthRange(0.0, 1.0);
   ctx.clipControl(GL_LOWER_LEFT,
@@ -321,7 +388,10 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_CLAMP);
-  glDisable(GL_MULTISAMPLE);
+  if (multisampled) glEnable(GL_MULTISAMPLE);
+  else glDisable(GL_MULTISAMPLE);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glDisable(GL_SAMPLE_COVERAGE);
   glDisable(GL_DITHER);
   glDisable(GL_STENCIL_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -332,7 +402,7 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
   } else {
     glDisable(GL_DEPTH_TEST);
   }
-  if (ids) {
+  if (ids || white) {
     glDisable(GL_BLEND);
   } else {
     glEnable(GL_BLEND);
@@ -341,9 +411,16 @@ std::vector<std::uint8_t> LlvmpipeReference::drawRgba(const DrawRequest& request
   }
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(multisampled ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!request.indices.empty())
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(request.indices.size()), GL_UNSIGNED_INT, nullptr);
+  if (multisampled) {  // resolve: each pixel of the single-sample canvas = the average of its samples
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ctx.msFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx.framebuffer);
+    ctx.blitFramebuffer(0, 0, canvasWidth, canvasHeight, 0, 0, canvasWidth, canvasHeight, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, ctx.framebuffer);
+  }
   glFinish();
 
   std::vector<std::uint8_t> canvas(static_cast<std::size_t>(canvasWidth) * canvasHeight * 4);

@@ -84,6 +84,18 @@ class LlvmpipeReference {
                                                          const std::vector<std::uint32_t>& indices, int width,
                                                          int height, const CoverageRenderOptions& options = {});
 
+  /// Multisampled coverage (no blending, no depth): the triangles drawn white into an RGBA8
+  /// canvas with `samples` samples (multisample renderbuffer, GL_MULTISAMPLE on) and
+  /// resolved by glBlitFramebuffer; per pixel, row 0 = top, how many of its samples some
+  /// triangle covers (resolved value * samples / 255, rounded). With the mirror, llvmpipe's
+  /// GL sample positions (y up in the pixel) land where the same numbers lie y-down, i.e. at
+  /// the Vulkan standard locations. Throws OracleUnavailable when the context cannot give
+  /// exactly `samples` samples (llvmpipe offers 4).
+  std::vector<std::uint8_t> renderTriangleSampleCoverage(const std::vector<ClipPosition>& clipPositions,
+                                                         const std::vector<std::uint32_t>& indices, int width,
+                                                         int height, int samples,
+                                                         const CoverageRenderOptions& options = {});
+
   /// GL_RENDERER of the context (creates it), e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   std::string renderer();
 

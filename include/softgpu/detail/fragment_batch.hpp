@@ -19,7 +19,9 @@ struct QuadBatch {
   std::array<std::int32_t, kQuadsPerBatch> x{}, y{};          ///< top-left pixel of each quad
   std::array<std::uint8_t, kQuadsPerBatch> coverage{};        ///< bit 2 * dy + dx per covered pixel
   /// Multisampled targets only: the quad's coverage bits per sample (coverage = their union).
-  std::array<std::array<std::uint8_t, kQuadsPerBatch>, kMaxSamples> sampleCoverage{};
+  /// Only the first `count` quads of the target's samples are set: left uninitialized so that
+  /// batches of 1-sample targets cost no more to create.
+  std::array<std::array<std::uint8_t, kQuadsPerBatch>, kMaxSamples> sampleCoverage;
 };
 
 struct AttachmentSet {

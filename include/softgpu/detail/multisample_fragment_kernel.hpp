@@ -65,15 +65,16 @@ template <class S>
   std::array<LaneMask, kMaxSamples> covered;
   LaneMask anyCovered(false);
   for (int s = 0; s < samples; ++s) {
-    covered[s] = (ms.sampleMask >> s) & 1u ? SamplePlane(batch, s, samples, rows).covered() : LaneMask(false);
+    covered[s] = (ms.sampleMask >> s) & 1u ? sampleLanes(batch, s, samples) : LaneMask(false);
     anyCovered = anyCovered || covered[s];
   }
   if (none(anyCovered)) return;
+  SamplePlanes planes(batch, layout, samples, rows);
 
   if (shadesPerSample(ms, samples)) {
     for (int s = 0; s < samples; ++s) {
       if (none(covered[s])) continue;
-      const SamplePlane plane(batch, s, samples, rows);
+      const SamplePlane& plane = planes[s];
       const vec2 o = offsetOf(s);
       const Lanes depth = sampleDepth(o);
       LaneMask live = covered[s];
@@ -103,7 +104,7 @@ template <class S>
     live = LaneMask(false);
     for (int s = 0; s < samples; ++s) {
       if (none(covered[s])) continue;
-      const SamplePlane plane(batch, s, samples, rows);
+      const SamplePlane& plane = planes[s];
       covered[s] = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, sampleDepth(offsetOf(s)),
                                   covered[s]);
       live = live || covered[s];
@@ -115,7 +116,7 @@ template <class S>
   LaneMask passed(false);
   for (int s = 0; s < samples; ++s) {
     if (none(covered[s])) continue;
-    const SamplePlane plane(batch, s, samples, rows);
+    const SamplePlane& plane = planes[s];
     LaneMask m = covered[s];
     if (!early) {
       m = m && !out.discarded;

@@ -4,6 +4,9 @@
 // through a QuadBatch and its LaneLayout, so they run on a plane unchanged and lane-parallel.
 #pragma once
 
+#include <array>
+#include <optional>
+
 #include "softgpu/detail/quad_access.hpp"
 #include "softgpu/detail/sample_locations.hpp"
 #include "softgpu/pipeline_state.hpp"
@@ -14,16 +17,15 @@ struct SamplePlane {
   QuadBatch batch;
   LaneLayout layout;
 
-  /// `rows`: the height of one plane (AttachmentSet::height); `samples`: of the target (a
-  /// 1-sample target's coverage is the pixels' own).
-  SamplePlane(const QuadBatch& pixels, int sample, int samples, int rows)
-      : batch(moved(pixels, sample, samples, rows)), layout(batch) {}
-
-  /// The lanes whose pixel has this sample covered.
-  LaneMask covered() const {
-    LaneMask m;
-    m.copy_from(layout.covered.data(), stdx::element_aligned);
-    return m;
+  /// Plane `sample` of the batch whose pixel layout is `pixelLayout`; `rows`: the height of
+  /// one plane (AttachmentSet::height); `samples`: of the target.
+  SamplePlane(const QuadBatch& pixels, const LaneLayout& pixelLayout, int sample, int samples, int rows)
+      : batch(moved(pixels, sample, samples, rows)), layout(pixelLayout) {
+    const int offset = sample * rows;
+    for (int lane = 0; lane < kLaneCount; ++lane) {
+      layout.y[lane] += offset;
+      layout.covered[lane] = lane / 4 < batch.count && ((batch.coverage[lane / 4] >> (lane % 4)) & 1);
+    }
   }
 
  private:
@@ -33,10 +35,43 @@ struct SamplePlane {
     for (int q = 0; q < kQuadsPerBatch; ++q) {
       b.x[q] = pixels.x[q];
       b.y[q] = pixels.y[q] + sample * rows;
-      b.coverage[q] = samples > 1 ? pixels.sampleCoverage[sample][q] : pixels.coverage[q];
+      b.coverage[q] = q < pixels.count ? sampleCoverage(pixels, q, sample, samples) : 0;
     }
     return b;
   }
+
+ public:
+  /// The coverage bits of quad q for one sample (a 1-sample target's are the pixels' own).
+  static std::uint8_t sampleCoverage(const QuadBatch& pixels, int q, int sample, int samples) {
+    return samples > 1 ? pixels.sampleCoverage[sample][q] : pixels.coverage[q];
+  }
+};
+
+/// The lanes of the batch whose pixel has sample `sample` covered.
+inline LaneMask sampleLanes(const QuadBatch& pixels, int sample, int samples) {
+  alignas(64) std::array<bool, kLaneCount> covered{};
+  for (int lane = 0; lane < 4 * pixels.count && lane < kLaneCount; ++lane)
+    covered[lane] = (SamplePlane::sampleCoverage(pixels, lane / 4, sample, samples) >> (lane % 4)) & 1;
+  LaneMask m;
+  m.copy_from(covered.data(), stdx::element_aligned);
+  return m;
+}
+
+/// The sample planes of one batch, each built on first use.
+class SamplePlanes {
+ public:
+  SamplePlanes(const QuadBatch& pixels, const LaneLayout& layout, int samples, int rows)
+      : pixels_(pixels), layout_(layout), samples_(samples), rows_(rows) {}
+  const SamplePlane& operator[](int sample) {
+    if (!planes_[sample]) planes_[sample].emplace(pixels_, layout_, sample, samples_, rows_);
+    return *planes_[sample];
+  }
+
+ private:
+  const QuadBatch& pixels_;
+  const LaneLayout& layout_;
+  int samples_, rows_;
+  std::array<std::optional<SamplePlane>, kMaxSamples> planes_{};
 };
 
 /// Whether the pipeline shades once per covered sample rather than once per pixel (Vulkan
