@@ -44,8 +44,14 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
 
 constexpr std::array<Choice<int>, 5> kMsaaChoices{{{"1", 1}, {"2", 2}, {"4", 4}, {"8", 8}, {"16", 16}}};
 
+constexpr std::array<Choice<BlendMode>, 3> kBlendChoices{
+    {{"off", BlendMode::Off}, {"alpha", BlendMode::Alpha}, {"additive", BlendMode::Additive}}};
+
 constexpr std::array<Choice<CullMode>, 3> kCullChoices{
     {{"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}}};
+
+constexpr std::array<Choice<PolygonMode>, 3> kPolygonModeChoices{
+    {{"fill", PolygonMode::Fill}, {"line", PolygonMode::Line}, {"point", PolygonMode::Point}}};
 
 template <class Names> std::string joined(const Names& names, std::string_view separator) {
   std::string list;
@@ -203,7 +209,28 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       cmd, "--cull", o.settings.cull,
       [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
       "faces to discard (default none)");
+  addParsedOption(
+      cmd, "--polygon-mode", o.settings.polygonMode,
+      [](std::string_view value) { return parseChoice<PolygonMode>(value, kPolygonModeChoices); },
+      joined(choiceNames<PolygonMode>(kPolygonModeChoices), "|"),
+      "draw triangles filled, as wireframe (line) or as their vertices (point) (default fill)");
+  addParsedOption(
+      cmd, "--line-width", o.settings.lineWidth,
+      [](std::string_view value) { return parseFloatAboveUpTo(value, 0.0f, kMaxLineWidth); }, "W",
+      "line width in pixels for --polygon-mode line, 0 < W <= " + text(kMaxLineWidth) + " (default 1)");
+  addParsedOption(
+      cmd, "--point-size", o.settings.pointSize,
+      [](std::string_view value) { return parseFloatAboveUpTo(value, 0.0f, kMaxPointSize); }, "S",
+      "point size in pixels for --polygon-mode point, 0 < S <= " + text(kMaxPointSize) + " (default 1)");
   addParsedOption(cmd, "--depth-test", o.settings.depthTest, parseOnOff, "on|off", "depth test (default on)");
+  addParsedOption(
+      cmd, "--blend", o.settings.blend,
+      [](std::string_view value) { return parseChoice<BlendMode>(value, kBlendChoices); },
+      joined(choiceNames<BlendMode>(kBlendChoices), "|"),
+      "blend triangles in face order onto the background: alpha = src_alpha, one_minus_src_alpha; additive = "
+      "one, one (default off); the depth test stays as set");
+  addParsedOption(cmd, "--opacity", o.settings.opacity, parseUnitFloat, "A",
+                  "alpha of every fragment, 0..1 (default 1); matters with --blend");
   addParsedOption(
       cmd, "--msaa", o.settings.samples,
       [](std::string_view value) { return parseChoice<int>(value, kMsaaChoices); }, "1|2|4|8|16",
@@ -221,6 +248,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   addParsedOption(
       cmd, "--threads", o.threads, [](std::string_view value) { return parseIntBetween(value, 0, kMaxThreads); },
       "N", "worker threads (default 0: one per core)");
+  addParsedOption(cmd, "--hidden-surface-removal", o.hiddenSurfaceRemoval, parseOnOff, "on|off",
+                  "shade only the fragments that stay visible in a tile (default on; the image is the same)");
   cmd.add_option("--depth-out", o.depthOut,
                  "with --shading depth: also write the window depth as W*H little-endian float32, row 0 = top")
       ->type_name("FILE");
@@ -250,7 +279,7 @@ int runRender(const RenderOptions& o) {
     warnIfIllConditioned(settings.camera, settings.width, settings.height);
   }
 
-  Device device{DeviceOptions{.threads = o.threads}};
+  Device device{DeviceOptions{.threads = o.threads, .hiddenSurfaceRemoval = o.hiddenSurfaceRemoval}};
   MeshRenderer renderer(device, mesh, settings);
   const FrameTimes times = renderTimedFrames(renderer, o.repeat);
 

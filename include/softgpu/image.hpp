@@ -5,6 +5,7 @@
 // one tall image), so the backend's quad loads and stores work on a plane unchanged.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -45,9 +46,12 @@ class Image {
 
   /// Readback helpers (row 0 = top), of one sample.
   vec4 readColor(int x, int y, int sample = 0) const;
+  /// Integer (UINT) formats: the stored integers (missing channels 0, alpha 1); ApiError otherwise.
+  std::array<std::uint32_t, 4> readUint(int x, int y, int sample = 0) const;
   float readDepth(int x, int y, int sample = 0) const;
   /// One sample plane as tightly packed 8-bit RGBA (sRGB formats keep their encoded bytes,
-  /// float formats are clamped to [0, 1] and rounded).
+  /// other formats' decoded values are clamped to [0, 1] and rounded; missing channels 0,
+  /// alpha 255).
   std::vector<std::uint8_t> readRGBA8(int sample = 0) const;
   /// One sample plane of a depth or R32F image as floats, row 0 = top.
   std::vector<float> readFloats(int sample = 0) const;

@@ -32,6 +32,9 @@ class PipelineBase {
   };
   /// Checks the state (throws ApiError naming the bad field); implemented in src/pipeline.
   static void validate(const PipelineState& state);
+  /// Checks the color blend state for a shader with `colorOutputs` outputs that does or does
+  /// not write a second source (dual-source blending); in src/pipeline/color_blend_validation.cpp.
+  static void validateColorBlend(const PipelineState& state, int colorOutputs, bool dualSourceBlend);
   std::shared_ptr<const Data> data_;
 };
 
@@ -44,14 +47,20 @@ template <Shader S> class Pipeline : public PipelineBase {
                       std::is_empty_v<typename S::template Varyings<float>>,
                   "Varyings<float> must hold only float members");
     validate(state);
+    validateColorBlend(state, detail::shaderColorOutputs<S>(), detail::shaderDualSourceBlend<S>());
     auto data = std::make_shared<Data>();
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;
-    // The 1-sample kernel unless the state needs per-sample work (see MultisampleState).
+    // The 1-sample kernel unless the state needs per-sample work (see MultisampleState);
+    // hidden surface removal (fragmentVisible) works per pixel, so only with that kernel.
     const MultisampleState& ms = state.multisample;
     const bool perSample = ms.rasterizationSamples > 1 || ms.alphaToCoverageEnable || (ms.sampleMask & 1u) == 0;
     data->kernels.fragment = perSample ? &detail::shadeQuadBatchMultisample<S> : &detail::shadeQuadBatch<S>;
+    if constexpr (detail::hasEarlyFragmentTests<S>())
+      if (!perSample) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
+    data->kernels.overwrittenAttachments = detail::overwrittenAttachments(state, detail::shaderColorOutputs<S>());
     data->kernels.varyingFloats = kFloats;
+    data->kernels.writesViewportIndex = detail::shaderWritesBuiltins<S>();
     for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
     data->shader = std::make_shared<const S>(shader);
     data->shaderType = typeid(S);

@@ -10,9 +10,14 @@
 //                                      FragmentOutput<F>& out) const;
 //   };
 //
+// A vertex shader may take a third parameter, `VertexBuiltins& builtins`, to write built-in
+// outputs such as the viewport index (the two-parameter form writes none).
+//
 // Optional static members: `writesDepth` and `mayDiscard` (bool, default false: they decide
 // between early and late depth testing), `colorOutputs` (int, default 1) and `interpolation` (a std::array<Interpolation, K>
-// giving the qualifier of the first K floats of Varyings; the rest are perspective-correct).
+// giving the qualifier of the first K floats of Varyings; the rest are perspective-correct),
+// `dualSourceBlend` (bool, default false: the shader writes FragmentOutput::color1, the
+// second source that the Src1* blend factors of attachment 0 read).
 #pragma once
 
 #include <array>
@@ -71,19 +76,40 @@ template <class F, class V> struct FragmentInput {
 template <class F, int Colors = 1> struct FragmentOutput {
   static_assert(Colors >= 1 && Colors <= kMaxColorAttachments);
   std::array<vec4T<F>, Colors> color{};
+  /// The second source of attachment 0 for dual-source blending (the Src1* blend factors);
+  /// read only when the shader declares `static constexpr bool dualSourceBlend = true`.
+  vec4T<F> color1{};
   F depth{};
   Mask<F> discarded{};
 
   void discard(const Mask<F>& lanes) { discarded = discarded || lanes; }
 };
 
-template <class S> concept Shader =
-    std::is_copy_constructible_v<S> && requires(const S& s, const VertexInput& in, vec4& pos) {
-      typename S::template Varyings<float>;
-      { s.vertex(in, pos) } -> std::same_as<typename S::template Varyings<float>>;
-    };
+/// Built-in outputs of a vertex shader that declares them (the optional third parameter of
+/// vertex()), as GLSL's gl_ViewportIndex.
+struct VertexBuiltins {
+  /// Selects PipelineState::viewports[viewportIndex] (and its scissor) for the primitives
+  /// whose provoking vertex this is; an index past the declared viewports selects viewport 0.
+  std::uint32_t viewportIndex = 0;
+};
 
 namespace detail {
+template <class S> concept VertexWithBuiltins =
+    requires(const S& s, const VertexInput& in, vec4& pos, VertexBuiltins& builtins) {
+      { s.vertex(in, pos, builtins) } -> std::same_as<typename S::template Varyings<float>>;
+    };
+template <class S> concept VertexWithoutBuiltins = requires(const S& s, const VertexInput& in, vec4& pos) {
+  { s.vertex(in, pos) } -> std::same_as<typename S::template Varyings<float>>;
+};
+}  // namespace detail
+
+template <class S> concept Shader = std::is_copy_constructible_v<S> && requires {
+  typename S::template Varyings<float>;
+} && (detail::VertexWithBuiltins<S> || detail::VertexWithoutBuiltins<S>);
+
+namespace detail {
+/// Whether the shader's vertex() writes VertexBuiltins.
+template <class S> constexpr bool shaderWritesBuiltins() { return VertexWithBuiltins<S>; }
 template <class S> constexpr bool shaderWritesDepth() {
   if constexpr (requires { S::writesDepth; }) return S::writesDepth;
   return false;
@@ -92,10 +118,17 @@ template <class S> constexpr int shaderColorOutputs() {
   if constexpr (requires { S::colorOutputs; }) return S::colorOutputs;
   return 1;
 }
+template <class S> constexpr bool shaderDualSourceBlend() {
+  if constexpr (requires { S::dualSourceBlend; }) return S::dualSourceBlend;
+  return false;
+}
 template <class S> constexpr bool shaderMayDiscard() {
   if constexpr (requires { S::mayDiscard; }) return S::mayDiscard;
   return false;
 }
+/// Whether depth (and stencil) tests may run before the shader: it neither writes depth nor
+/// discards, so a fragment's fate is known before it is shaded.
+template <class S> constexpr bool hasEarlyFragmentTests() { return !shaderWritesDepth<S>() && !shaderMayDiscard<S>(); }
 /// Number of floats in the shader's varyings (an empty struct has none).
 template <class S> constexpr int varyingFloatCount() {
   using V = typename S::template Varyings<float>;

@@ -9,6 +9,7 @@
 
 #include "shading/mesh_shaders.hpp"
 #include "softgpu/device.hpp"
+#include "softgpu/error.hpp"
 #include "softgpu/math/projection.hpp"
 
 namespace softgpu {
@@ -87,6 +88,7 @@ render::MeshUniforms makeUniforms(const MeshRenderSettings& s) {
   render::MeshUniforms u;
   u.color = s.color;
   u.lightDir = normalize(s.lightDir);
+  u.opacity = s.opacity;
   if (s.clipSpace) return u;  // identity transforms: positions are clip space already
   // Built in double and used as float, as the llvmpipe reference does.
   const Camera& c = s.camera;
@@ -159,6 +161,7 @@ struct MeshRenderer::Impl {
 
   Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
       : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
+    if (!(s.opacity >= 0.0f && s.opacity <= 1.0f)) throw ApiError("MeshRenderer: opacity must lie in [0, 1]");
     std::vector<render::MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
     buildVertices(mesh, s.shading == ShadingMode::Flat, vertices, indices);
@@ -171,8 +174,13 @@ struct MeshRenderer::Impl {
     state.vertexLayout.attributes = {{0, 0, VertexFormat::Float4, offsetof(render::MeshVertex, position)},
                                      {1, 0, VertexFormat::Float3, offsetof(render::MeshVertex, normal)}};
     state.topology = Topology::TriangleList;
+    state.polygonMode = s.polygonMode;
+    state.lineWidth = s.lineWidth;
+    state.pointSize = s.pointSize;
     state.cullMode = s.cull;
     state.depth = {s.depthTest, s.depthTest, CompareOp::Less};
+    if (s.blend == BlendMode::Alpha) state.colorBlend.attachments[0] = ColorBlendAttachment::alpha();
+    if (s.blend == BlendMode::Additive) state.colorBlend.attachments[0] = ColorBlendAttachment::additive();
     state.multisample.rasterizationSamples = s.samples;
     if (s.samples > 1) {
       multisampleColor = Image(Format::RGBA8_UNORM, s.width, s.height, s.samples);
@@ -186,7 +194,8 @@ struct MeshRenderer::Impl {
     const bool idLike = settings.shading == ShadingMode::Id || settings.shading == ShadingMode::Depth;
     const vec3 bg = idLike ? vec3{0.0f} : settings.background;
     ClearValues clear;
-    clear.color[0] = vec4{bg, 1.0f};
+    // Blending starts from a background of alpha 0, as lpref's does.
+    clear.color[0] = vec4{bg, settings.blend == BlendMode::Off ? 1.0f : 0.0f};
     clear.depth = 1.0f;
     commands.reset();
     const bool multisampled = settings.samples > 1;

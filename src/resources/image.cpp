@@ -42,6 +42,10 @@ vec4 Image::readColor(int x, int y, int sample) const {
   requireSample("readColor", sample);
   return decodeColor(format_, texel(x, y, sample));
 }
+std::array<std::uint32_t, 4> Image::readUint(int x, int y, int sample) const {
+  requireSample("readUint", sample);
+  return decodeUint(format_, texel(x, y, sample));
+}
 float Image::readDepth(int x, int y, int sample) const {
   requireSample("readDepth", sample);
   return decodeDepth(format_, texel(x, y, sample));
@@ -58,6 +62,12 @@ std::vector<std::uint8_t> Image::readRGBA8(int sample) const {
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       const vec4 c = readColor(x, y, sample);
+      if (formatClass(format_) == FormatClass::Srgb) {
+        for (int ch = 0; ch < 4; ++ch)
+          out[i++] = ch < 3 && ch < channelCount(format_) ? detail::linearToSrgb8(c[ch])
+                                                         : static_cast<std::uint8_t>(std::lrint(c[ch] * 255.0f));
+        continue;
+      }
       for (int ch = 0; ch < 4; ++ch) {
         const float v = std::clamp(c[ch], 0.0f, 1.0f);
         out[i++] = static_cast<std::uint8_t>(std::lrint(std::isnan(c[ch]) ? 0.0f : v * 255.0f));

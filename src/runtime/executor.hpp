@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "frame_arena.hpp"
+#include "pipeline/frontend/draw_frontend.hpp"
+#include "pipeline/raster/quad_emitter.hpp"
 #include "pipeline/raster/tile_bins.hpp"
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
@@ -16,12 +18,15 @@ namespace softgpu::detail {
 
 class Executor {
  public:
-  Executor(int threads, int tileSize);
+  Executor(int threads, int tileSize, bool hiddenSurfaceRemoval);
   /// Executes the commands; drawStatistics gets one entry per draw.
   void execute(const CommandBuffer& commands, std::vector<PipelineStatistics>& drawStatistics, StageTimings& timings);
   int threadCount() const { return pool_.size(); }
 
  private:
+  /// The inputs of a draw with the current bindings (params left for the caller).
+  DrawInput drawInput(const PipelineBase& pipeline, const void* uniforms, std::uint32_t drawIndex,
+                      const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices);
   void runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics);
 
   ThreadPool pool_;
@@ -29,6 +34,7 @@ class Executor {
   FrameArena arena_;  ///< per-pass data of the submitting thread (draw contexts, shaded vertices)
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
+  std::vector<TileState> tileStateByWorker_;
 };
 
 }  // namespace softgpu::detail

@@ -37,10 +37,12 @@ FragmentOutput<Lanes, shaderColorOutputs<S>()> runFragmentShader(const S& shader
   return out;
 }
 
+/// Returns the lanes whose every sample was written (bit i = lane i), the pixels a later
+/// fragment overwrote whole, as the 1-sample kernel's result means.
 template <class S>
-[[gnu::flatten]] void shadeQuadBatchMultisample(const RasterPrimitive& prim, const QuadBatch& batch,
-                                                const AttachmentSet& attachments, FragmentCounters& counters) {
-  constexpr bool kShaderAllowsEarlyDepth = !shaderWritesDepth<S>() && !shaderMayDiscard<S>();
+[[gnu::flatten]] std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& prim, const QuadBatch& batch,
+                                                         const AttachmentSet& attachments, FragmentCounters& counters) {
+  constexpr bool kShaderAllowsEarlyDepth = hasEarlyFragmentTests<S>();
   const DrawContext& draw = *prim.draw;
   const S& shader = *static_cast<const S*>(draw.shader);
   const PipelineState& state = *draw.state;
@@ -68,19 +70,26 @@ template <class S>
     covered[s] = (ms.sampleMask >> s) & 1u ? sampleLanes(batch, s, samples) : LaneMask(false);
     anyCovered = anyCovered || covered[s];
   }
-  if (none(anyCovered)) return;
+  if (none(anyCovered)) return 0;
+  LaneMask allWritten(true);
   SamplePlanes planes(batch, layout, samples, rows);
 
   if (shadesPerSample(ms, samples)) {
     for (int s = 0; s < samples; ++s) {
-      if (none(covered[s])) continue;
+      if (none(covered[s])) {
+        allWritten = LaneMask(false);
+        continue;
+      }
       const SamplePlane& plane = planes[s];
       const vec2 o = offsetOf(s);
       const Lanes depth = sampleDepth(o);
       LaneMask live = covered[s];
       if (early) {
         live = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, depth, live);
-        if (none(live)) continue;
+        if (none(live)) {
+          allWritten = LaneMask(false);
+          continue;
+        }
       }
       const auto out = runFragmentShader(shader, prim, px + o.x, py + o.y, dx + o.x, dy + o.y, depth, s,
                                          vec2{o.x + 0.5f, o.y + 0.5f});
@@ -92,9 +101,10 @@ template <class S>
         live = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, finalDepth, live);
       }
       counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
-      if (any(live)) writeColorLanes(attachments, state, out.color, plane.batch, plane.layout, live);
+      if (any(live)) writeColorLanes(attachments, state, out, plane.batch, plane.layout, live);
+      allWritten = allWritten && live;
     }
-    return;
+    return laneBits(allWritten);
   }
 
   // Once per pixel: early depth per sample first, the shader at the pixel center, then the
@@ -109,13 +119,16 @@ template <class S>
                                   covered[s]);
       live = live || covered[s];
     }
-    if (none(live)) return;
+    if (none(live)) return 0;
   }
   const auto out = runFragmentShader(shader, prim, px, py, dx, dy, sampleDepth({0.0f, 0.0f}), 0, vec2{0.5f, 0.5f});
   counters.fragmentsShaded += static_cast<std::uint64_t>(stdx::popcount(live));
   LaneMask passed(false);
   for (int s = 0; s < samples; ++s) {
-    if (none(covered[s])) continue;
+    if (none(covered[s])) {
+      allWritten = LaneMask(false);
+      continue;
+    }
     const SamplePlane& plane = planes[s];
     LaneMask m = covered[s];
     if (!early) {
@@ -126,9 +139,11 @@ template <class S>
       m = depthTestLanes(state.depth, attachments.depth, plane.batch, plane.layout, finalDepth, m);
     }
     passed = passed || m;
-    if (any(m)) writeColorLanes(attachments, state, out.color, plane.batch, plane.layout, m);
+    allWritten = allWritten && m;
+    if (any(m)) writeColorLanes(attachments, state, out, plane.batch, plane.layout, m);
   }
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(passed));
+  return laneBits(allWritten);
 }
 
 }  // namespace softgpu::detail

@@ -18,6 +18,10 @@ class Device;
 
 enum class ShadingMode { Phong, Gouraud, Flat, Unlit, Normal, Depth, Id };
 
+/// How triangles combine with what is drawn before them (lpref's --blend): off writes,
+/// alpha is "over" (src_alpha, one_minus_src_alpha), additive is one, one; both add.
+enum class BlendMode { Off, Alpha, Additive };
+
 /// Parses "phong", "gouraud", ... ; std::nullopt for an unknown name.
 std::optional<ShadingMode> parseShadingMode(std::string_view name);
 std::string_view shadingModeName(ShadingMode mode);
@@ -41,12 +45,21 @@ struct MeshRenderSettings {
   Camera camera;
   ShadingMode shading = ShadingMode::Phong;
   CullMode cull = CullMode::None;
+  /// Triangles filled, as wireframe (Line) or as their vertices (Point); see PipelineState.
+  PolygonMode polygonMode = PolygonMode::Fill;
+  float lineWidth = 1.0f;  ///< wireframe line width in pixels, (0, kMaxLineWidth]
+  float pointSize = 1.0f;  ///< point side in pixels, (0, kMaxPointSize]
   bool depthTest = true;
   vec3 color{1.0f};          ///< material color (linear)
   vec3 background{0.0f};     ///< clear color (linear); id mode always clears to 0
   vec3 lightDir{0.3f, 0.4f, 1.0f};  ///< view-space direction towards the light
   /// Positions are clip-space (x, y, z, w) already: no camera transform is applied.
   bool clipSpace = false;
+  /// Blending in face order onto the background (cleared with alpha 0 when on), every
+  /// shading mode writing alpha = opacity. The depth test stays as set (hidden faces do not
+  /// blend). Depth mode's preview comes from the depth buffer, so blending leaves it alone.
+  BlendMode blend = BlendMode::Off;
+  float opacity = 1.0f;
   /// Samples per pixel (1, 2, 4, 8 or 16): above 1 the frame renders multisampled and is
   /// resolved (color and depth averaged) into color() and depth().
   int samples = 1;
