@@ -43,6 +43,8 @@ std::span<const Choice<ShadingMode>> shadingChoices() {
   return choices;
 }
 
+constexpr std::array<Choice<int>, 5> kMsaaChoices{{{"1", 1}, {"2", 2}, {"4", 4}, {"8", 8}, {"16", 16}}};
+
 constexpr std::array<Choice<BlendMode>, 3> kBlendChoices{
     {{"off", BlendMode::Off}, {"alpha", BlendMode::Alpha}, {"additive", BlendMode::Additive}}};
 constexpr std::array<Choice<int>, 2> kPngBitsChoices{{{"8", 8}, {"16", 16}}};
@@ -237,6 +239,10 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       "one, one (default off); the depth test stays as set");
   addParsedOption(cmd, "--opacity", o.settings.opacity, parseUnitFloat, "A",
                   "alpha of every fragment, 0..1 (default 1); matters with --blend");
+  addParsedOption(
+      cmd, "--msaa", o.settings.samples,
+      [](std::string_view value) { return parseChoice<int>(value, kMsaaChoices); }, "1|2|4|8|16",
+      "samples per pixel, resolved (averaged) before writing (default 1)");
   addParsedOption(cmd, "--color", o.settings.color, parseColor, "R,G,B",
                   "material color, 0..1 (default " + text(defaults.color) + ")");
   addParsedOption(cmd, "--background", o.settings.background, parseColor, "R,G,B",

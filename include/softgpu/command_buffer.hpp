@@ -85,6 +85,11 @@ struct DrawIndirect {
   std::uint32_t drawCount;
   std::uint32_t stride;
 };
+struct ResolveImage {
+  const Image* source;
+  Image* destination;
+  ResolveMode mode;
+};
 }  // namespace command
 
 /// The parameters of one indirect draw, laid out as VkDrawIndirectCommand (16 bytes).
@@ -113,7 +118,8 @@ void validateIndirectRange(const command::DrawIndirect& draw, std::size_t buffer
 
 using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
                              command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
-                             command::Draw, command::DrawIndirect, command::SetStencilReference>;
+                             command::Draw, command::DrawIndirect, command::SetStencilReference,
+                             command::ResolveImage>;
 
 class CommandBuffer {
  public:
@@ -148,6 +154,11 @@ class CommandBuffer {
   /// The same with DrawIndexedIndirectCommand records and the bound index buffer.
   std::uint32_t drawIndexedIndirect(const Buffer& buffer, std::size_t offset, std::uint32_t drawCount = 1,
                                     std::uint32_t stride = sizeof(DrawIndexedIndirectCommand));
+  /// Resolves the multisampled `source` into the 1-sample `destination` of the same size and
+  /// format (Vulkan vkCmdResolveImage, plus the depth resolve modes of resolve attachments):
+  /// color averages (sRGB in linear space) or takes sample 0, depth takes any ResolveMode.
+  /// Recorded outside beginRendering/endRendering; runs after the commands before it.
+  void resolveImage(const Image& source, Image& destination, ResolveMode mode = ResolveMode::Average);
   /// Forgets every command, keeping the memory for the next recording.
   void reset();
 
@@ -162,6 +173,7 @@ class CommandBuffer {
   bool inRendering_ = false;
   bool indexBound_ = false;
   std::uint8_t stencilReferenceSet_ = 0;  ///< StencilFace bits set so far
+  int renderSamples_ = 1;  ///< sample count of the current render target
   const PipelineBase* boundPipeline_ = nullptr;
   std::type_index boundShaderType_ = typeid(void);
   std::uint32_t drawCount_ = 0;

@@ -7,6 +7,7 @@
 
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/fragment_kernel.hpp"
+#include "softgpu/detail/multisample_fragment_kernel.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 #include "softgpu/pipeline_state.hpp"
 #include "softgpu/shader.hpp"
@@ -50,8 +51,13 @@ template <Shader S> class Pipeline : public PipelineBase {
     auto data = std::make_shared<Data>();
     data->state = state;
     data->kernels.vertex = &detail::shadeVertices<S>;
-    data->kernels.fragment = &detail::shadeQuadBatch<S>;
-    if constexpr (detail::hasEarlyFragmentTests<S>()) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
+    // The 1-sample kernel unless the state needs per-sample work (see MultisampleState);
+    // hidden surface removal (fragmentVisible) works per pixel, so only with that kernel.
+    const MultisampleState& ms = state.multisample;
+    const bool perSample = ms.rasterizationSamples > 1 || ms.alphaToCoverageEnable || (ms.sampleMask & 1u) == 0;
+    data->kernels.fragment = perSample ? &detail::shadeQuadBatchMultisample<S> : &detail::shadeQuadBatch<S>;
+    if constexpr (detail::hasEarlyFragmentTests<S>())
+      if (!perSample) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
     data->kernels.overwrittenAttachments = detail::overwrittenAttachments(state, detail::shaderColorOutputs<S>());
     data->kernels.varyingFloats = kFloats;
     data->kernels.writesViewportIndex = detail::shaderWritesBuiltins<S>();

@@ -9,6 +9,7 @@
 
 #include "softgpu/color_blend_state.hpp"
 #include "softgpu/math/clip_depth_range.hpp"
+#include "softgpu/multisample.hpp"
 
 namespace softgpu {
 
@@ -160,6 +161,7 @@ struct PipelineState {
   /// Vulkan depthClampEnable: primitives are not clipped against near and far; fragment
   /// depth is clamped to the viewport's [minDepth, maxDepth] instead.
   bool depthClampEnable = false;
+  MultisampleState multisample;
   std::array<std::uint8_t, kMaxColorAttachments> colorWriteMask{RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA, RGBA};
   /// Blending and logic ops (include/softgpu/color_blend_state.hpp).
   ColorBlendState colorBlend;

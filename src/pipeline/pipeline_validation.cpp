@@ -107,6 +107,11 @@ void PipelineBase::validate(const PipelineState& s) {
   // Vulkan 21.1: without primitiveTopologyListRestart, list topologies cannot restart.
   if (s.primitiveRestartEnable && !strip)
     fail("primitiveRestartEnable needs a strip or fan topology (LineStrip, TriangleStrip, TriangleFan)");
+  const MultisampleState& ms = s.multisample;
+  if (!isValidSampleCount(ms.rasterizationSamples))
+    fail("multisample.rasterizationSamples is " + std::to_string(ms.rasterizationSamples) + ", not 1, 2, 4, 8 or 16");
+  if (!(ms.minSampleShading >= 0.0f && ms.minSampleShading <= 1.0f))
+    fail("multisample.minSampleShading must lie in [0, 1]");
 }
 
 }  // namespace softgpu

@@ -46,22 +46,25 @@ long allocationsDuring(MeshRenderer& renderer, int frames) {
 TEST(PipelineAllocation, SteadyStateFramesDoNotAllocate) {
   for (const int threads : {1, 2}) {
     for (const ShadingMode mode : {ShadingMode::Phong, ShadingMode::Id, ShadingMode::Gouraud, ShadingMode::Texture}) {
-      Device device(DeviceOptions{.threads = threads});
-      const Mesh mesh = makeTeapot(8);
-      MeshRenderSettings settings;
-      if (mode == ShadingMode::Texture) {  // trilinear sampling of a mipmapped texture
-        auto texture = std::make_shared<Texture>(TextureDesc{.width = 64, .height = 64, .levels = 0});
-        texture->generateMipmaps();
-        settings.texture = texture;
+      for (const int samples : {1, 4}) {  // 4: multisampled rendering and its resolve
+        Device device(DeviceOptions{.threads = threads});
+        const Mesh mesh = makeTeapot(8);
+        MeshRenderSettings settings;
+        if (mode == ShadingMode::Texture) {  // trilinear sampling of a mipmapped texture
+          auto texture = std::make_shared<Texture>(TextureDesc{.width = 64, .height = 64, .levels = 0});
+          texture->generateMipmaps();
+          settings.texture = texture;
+        }
+        settings.width = 320;
+        settings.height = 200;
+        settings.shading = mode;
+        settings.samples = samples;
+        settings.camera = frameBounds(computeBounds(mesh));
+        MeshRenderer renderer(device, mesh, settings);
+        allocationsDuring(renderer, 3);  // warm-up: arenas, bins and command storage grow here
+        EXPECT_EQ(allocationsDuring(renderer, 5), 0)
+            << "threads " << threads << ", mode " << shadingModeName(mode) << ", samples " << samples;
       }
-      settings.width = 320;
-      settings.height = 200;
-      settings.shading = mode;
-      settings.camera = frameBounds(computeBounds(mesh));
-      MeshRenderer renderer(device, mesh, settings);
-      allocationsDuring(renderer, 3);  // warm-up: arenas, bins and command storage grow here
-      EXPECT_EQ(allocationsDuring(renderer, 5), 0)
-          << "threads " << threads << ", mode " << shadingModeName(mode);
     }
   }
 }

@@ -12,12 +12,9 @@
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/quad_access.hpp"
+#include "softgpu/detail/varying_interpolation.hpp"
 
 namespace softgpu::detail {
-
-inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& dy) {
-  return p.a * dx + p.b * dy + p.c;
-}
 
 /// The lanes' pixel centers relative to the primitive's reference point, and their window
 /// depth from the depth plane, clamped to the viewport's range. The visibility pass of hidden
@@ -63,7 +60,6 @@ template <class S, bool kDepthResolved = false>
 [[gnu::flatten]] std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
                                              const AttachmentSet& attachments, FragmentCounters& counters) {
   using VaryingsF = typename S::template Varyings<Lanes>;
-  constexpr int kFloats = varyingFloatCount<S>();
   constexpr bool kEarlyDepth = hasEarlyFragmentTests<S>();
   static_assert(!kDepthResolved || kEarlyDepth, "only early-tested shaders are shaded after a visibility pass");
   const DrawContext& draw = *prim.draw;
@@ -89,30 +85,7 @@ template <class S, bool kDepthResolved = false>
 
   FragmentInput<Lanes, VaryingsF> in{};
   const Lanes invW = evaluatePlane(prim.invW, dx, dy);
-  if constexpr (kFloats > 0) {
-    const Lanes w = 1.0f / invW;
-    const Lanes b1 = evaluatePlane(prim.perspB1, dx, dy) * w;
-    const Lanes b2 = evaluatePlane(prim.perspB2, dx, dy) * w;
-    Lanes l1 = b1, l2 = b2;
-    constexpr bool kAnyLinear = [] {
-      for (int k = 0; k < kFloats; ++k)
-        if (interpolationOf<S>(k) == Interpolation::NoPerspective) return true;
-      return false;
-    }();
-    if constexpr (kAnyLinear) {
-      l1 = evaluatePlane(prim.linearB1, dx, dy);
-      l2 = evaluatePlane(prim.linearB2, dx, dy);
-    }
-    static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
-    Lanes* v = reinterpret_cast<Lanes*>(&in.varyings);
-    const float* a = prim.attributes;
-    [&]<int... K>(std::integer_sequence<int, K...>) {
-      ((v[K] = interpolationOf<S>(K) == Interpolation::NoPerspective
-                   ? a[K] + l1 * a[kFloats + K] + l2 * a[2 * kFloats + K]
-                   : a[K] + b1 * a[kFloats + K] + b2 * a[2 * kFloats + K]),
-       ...);
-    }(std::make_integer_sequence<int, kFloats>{});
-  }
+  interpolateVaryings<S>(prim, dx, dy, invW, in.varyings);
   in.fragCoord = {px, py, depth, invW};
   in.frontFacing = prim.frontFacing;
   in.primitiveId = prim.primitiveId;

@@ -67,6 +67,9 @@ struct MeshRenderSettings {
   std::shared_ptr<const Texture> texture;
   /// How the texture is sampled (default: trilinear, repeat).
   SamplerState sampler = SamplerState::preset(Filter::Linear, true, 1.0f, AddressMode::Repeat);
+  /// Samples per pixel (1, 2, 4, 8 or 16): above 1 the frame renders multisampled and is
+  /// resolved (color and depth averaged) into color() and depth().
+  int samples = 1;
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.

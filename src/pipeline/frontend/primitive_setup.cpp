@@ -75,12 +75,15 @@ WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
           invW};
 }
 
-/// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last].
-void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int32_t& last) {
-  const std::int64_t half = kSubpixelScale / 2;
-  // ceil((lo - half) / 256) and floor((hi - half) / 256) with floor division for negatives.
+/// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last]; with
+/// `anySample`, the pixels whose area [256 i, 256 i + 255] meets [lo, hi] (multisampling:
+/// samples lie anywhere in the pixel).
+void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int32_t& last, bool anySample = false) {
+  const std::int64_t half = anySample ? 0 : kSubpixelScale / 2;
+  const std::int64_t reach = anySample ? kSubpixelScale - 1 : 0;
+  // ceil((lo - reach - half) / 256) and floor((hi - half) / 256) with floor division for negatives.
   const auto floorDiv = [](std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-  first = static_cast<std::int32_t>(-floorDiv(-(lo - half), kSubpixelScale));
+  first = static_cast<std::int32_t>(-floorDiv(-(lo - reach - half), kSubpixelScale));
   last = static_cast<std::int32_t>(floorDiv(hi - half, kSubpixelScale));
 }
 
@@ -98,9 +101,9 @@ void setBounds(RasterPrimitive& p, std::int32_t x0, std::int32_t x1, std::int32_
 }
 
 /// Edge functions and pixel bounds of a triangle of nonzero `area`; false when its bounds
-/// hold no pixel of the viewport.
+/// hold no pixel of the viewport. `anySample`: bounds for multisampling (any point of a pixel).
 bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const ViewportTransform& vp,
-                           RasterPrimitive& out) {
+                           bool anySample, RasterPrimitive& out) {
   const std::int64_t orient = area > 0 ? 1 : -1;
   for (int i = 0; i < 3; ++i) {
     const WindowVertex& a = w[(i + 1) % 3];
@@ -116,8 +119,8 @@ bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const 
   }
 
   std::int32_t x0, x1, y0, y1;
-  sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1);
-  sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1);
+  sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1, anySample);
+  sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1, anySample);
   setBounds(out, x0, x1, y0, y1, vp);
   return out.minX <= out.maxX && out.minY <= out.maxY;
 }
@@ -180,7 +183,7 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
   out.primitiveId = primitiveId;
   out.draw = &draw;
 
-  if (!setupTriangleCoverage(w, area, vp, out)) return SetupResult::Culled;
+  if (!setupTriangleCoverage(w, area, vp, draw.state->multisample.rasterizationSamples > 1, out)) return SetupResult::Culled;
 
   // Screen-linear barycentrics lambda_i = E_i(p) / area, planes in pixels relative to vertex 0
   // (E_1 and E_2 vanish at vertex 0), computed in double and stored as float.
@@ -258,7 +261,7 @@ int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const Draw
   for (const auto& t : halves) {
     const std::int64_t area = (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[2].x - t[0].x) * (t[1].y - t[0].y);
     RasterPrimitive& p = out[kept];
-    if (area == 0 || !setupTriangleCoverage(t, area, vp, p)) continue;
+    if (area == 0 || !setupTriangleCoverage(t, area, vp, draw.state->multisample.rasterizationSamples > 1, p)) continue;
     p.kind = PrimitiveKind::Triangle;
     p.frontFacing = true;
     p.primitiveId = primitiveId;
