@@ -12,16 +12,7 @@ seconds=${SOFTGPU_FUZZ_SECONDS:-60}
 targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl})
 
 # clang and its libFuzzer runtime, only for this script (the main build uses g++).
-missing=()
-for p in clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev cmake; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "installing missing packages: ${missing[*]}"
-  sudo=""; [[ $(id -u) -ne 0 ]] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
-fi
+"$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev cmake
 
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds

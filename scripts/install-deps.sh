@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages softgpu needs, only those that are missing (so repeated runs
-# are fast and need no network).
+# are fast and need no network). With arguments, those packages instead (scripts/fuzz.sh).
 set -euo pipefail
 packages=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libstb-dev
           libcli11-dev libosmesa6-dev libopenexr-dev libpng-dev)
+(($#)) && packages=("$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

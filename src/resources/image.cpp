@@ -39,8 +39,9 @@ void Image::clear(const vec4& value) {
 
 void Image::clearDepth(float depth) {
   if (!isDepthFormat(format_)) throw ApiError("clearDepth: " + std::string(formatName(format_)) + " is not a depth format");
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) encodeDepth(format_, depth, texel(x, y));
+  for (int s = 0; s < samples_; ++s)
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) encodeDepth(format_, depth, texel(x, y, s));
 }
 
 namespace {
@@ -51,8 +52,9 @@ void requireStencil(Format f, const char* what) {
 
 void Image::clearStencil(std::uint32_t stencil) {
   requireStencil(format_, "clearStencil");
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) encodeStencil(format_, static_cast<std::uint8_t>(stencil), texel(x, y));
+  for (int s = 0; s < samples_; ++s)
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) encodeStencil(format_, static_cast<std::uint8_t>(stencil), texel(x, y, s));
 }
 
 std::uint8_t Image::readStencil(int x, int y) const {

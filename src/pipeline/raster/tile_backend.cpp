@@ -38,14 +38,17 @@ void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear
     const std::size_t bpp = bytesPerTexel(f);
     std::byte* first = image.texel(r.x, r.y);
     for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
-    for (int y = r.y + 1; y < r.y + r.height; ++y) std::memcpy(image.texel(r.x, y), first, r.width * bpp);
+    for (int s = 0; s < image.samples(); ++s)  // every sample plane
+      for (int y = r.y; y < r.y + r.height; ++y)
+        if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
     return;
   }
-  for (int y = r.y; y < r.y + r.height; ++y)
-    for (int x = r.x; x < r.x + r.width; ++x) {
-      if (depth) encodeDepth(f, depthValue, image.texel(x, y));
-      if (stencil) encodeStencil(f, stencilValue, image.texel(x, y));
-    }
+  for (int s = 0; s < image.samples(); ++s)
+    for (int y = r.y; y < r.y + r.height; ++y)
+      for (int x = r.x; x < r.x + r.width; ++x) {
+        if (depth) encodeDepth(f, depthValue, image.texel(x, y, s));
+        if (stencil) encodeStencil(f, stencilValue, image.texel(x, y, s));
+      }
 }
 
 }  // namespace
