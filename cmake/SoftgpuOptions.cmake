@@ -9,7 +9,8 @@ function(softgpu_apply_options target)
   if(SOFTGPU_SANITIZE)
     # Bounds-checked standard containers too (e.g. a shader writing a color it did not declare).
     target_compile_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE} -fno-omit-frame-pointer)
-    target_compile_definitions(${target} PUBLIC _GLIBCXX_ASSERTIONS)
+    # SOFTGPU_NO_FLATTEN: see include/softgpu/detail/kernel_inlining.hpp (compile time).
+    target_compile_definitions(${target} PUBLIC _GLIBCXX_ASSERTIONS SOFTGPU_NO_FLATTEN)
     target_link_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE})
   endif()
 endfunction()

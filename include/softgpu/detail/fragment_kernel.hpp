@@ -8,6 +8,7 @@
 #include <bit>
 #include <cstring>
 
+#include "softgpu/detail/kernel_inlining.hpp"
 #include "softgpu/detail/color_output.hpp"
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
@@ -35,7 +36,7 @@ struct LaneGeometry {
 /// The lanes of an early-tested primitive's batch that pass the fragment tests (which also
 /// update depth and stencil): the visibility pass of hidden surface removal, which shades later
 /// only what stays visible.
-[[gnu::flatten]] inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
+SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                                FragmentCounters& counters) {
   const LaneLayout layout(batch);
   LaneMask live;
@@ -57,7 +58,7 @@ struct LaneGeometry {
 // kDepthResolved: the batch holds only fragments that the visibility pass (testVisibility)
 // found visible, whose depth test and write are done: shade and write color only.
 template <class S, bool kDepthResolved = false>
-[[gnu::flatten]] std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
+SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
                                              const AttachmentSet& attachments, FragmentCounters& counters) {
   using VaryingsF = typename S::template Varyings<Lanes>;
   constexpr bool kEarlyDepth = hasEarlyFragmentTests<S>();

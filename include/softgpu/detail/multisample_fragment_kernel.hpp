@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include "softgpu/detail/kernel_inlining.hpp"
 #include "softgpu/detail/color_output.hpp"
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
@@ -40,7 +41,7 @@ FragmentOutput<Lanes, shaderColorOutputs<S>()> runFragmentShader(const S& shader
 /// Returns the lanes whose every sample was written (bit i = lane i), the pixels a later
 /// fragment overwrote whole, as the 1-sample kernel's result means.
 template <class S>
-[[gnu::flatten]] std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& prim, const QuadBatch& batch,
+SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& prim, const QuadBatch& batch,
                                                          const AttachmentSet& attachments, FragmentCounters& counters) {
   constexpr bool kShaderAllowsEarlyDepth = hasEarlyFragmentTests<S>();
   const DrawContext& draw = *prim.draw;
