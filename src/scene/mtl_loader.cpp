@@ -13,6 +13,8 @@
 #include <optional>
 #include <string_view>
 
+#include "text_tokens.hpp"
+
 namespace softgpu {
 namespace {
 
@@ -49,25 +51,8 @@ std::string readMtlFile(const fs::path& path, const MtlErrors& errors) {
   return text;
 }
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> tokensOf(std::string_view s) {
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && isBlank(s[i])) ++i;
-    const std::size_t start = i;
-    while (i < s.size() && !isBlank(s[i])) ++i;
-    if (i > start) tokens.push_back(s.substr(start, i - start));
-  }
-  return tokens;
-}
+using text::splitTokens;
+constexpr auto trim = text::trimBlanks;
 
 std::optional<float> finiteNumber(std::string_view token) {
   float value = 0.0f;
@@ -144,7 +129,7 @@ std::vector<Material> loadMtl(const fs::path& path, std::vector<std::string>& wa
     const std::size_t keywordEnd = std::min(line.find_first_of(" \t"), line.size());
     const std::string_view keyword = line.substr(0, keywordEnd);
     const std::string_view arguments = trim(line.substr(keywordEnd));
-    const std::vector<std::string_view> values = tokensOf(arguments);
+    const std::vector<std::string_view> values = splitTokens(arguments);
 
     const auto current = [&]() -> Material& {
       if (materials.empty()) errors.failAtLine(lineNumber, std::string(keyword) + " before any newmtl");

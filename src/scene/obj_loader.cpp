@@ -27,6 +27,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "text_tokens.hpp"
+
 namespace softgpu {
 
 namespace {
@@ -85,19 +87,8 @@ template <class Visit> void forEachLine(std::string_view text, Visit visit) {
   }
 }
 
-bool isBlank(char c) { return c == ' ' || c == '\t'; }
-
-std::vector<std::string_view> splitTokens(std::string_view s) {
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && isBlank(s[i])) ++i;
-    const std::size_t start = i;
-    while (i < s.size() && !isBlank(s[i])) ++i;
-    if (i > start) tokens.push_back(s.substr(start, i - start));
-  }
-  return tokens;
-}
+using text::isBlank;
+using text::splitTokens;
 
 // The whole token must be a number. A value outside float's range becomes +-inf or +-0, as
 // strtof (lpref) makes it; from_chars would refuse it.
@@ -204,11 +195,7 @@ class TextStreambuf : public std::streambuf {
   explicit TextStreambuf(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
 };
 
-std::string trimmed(std::string_view s) {
-  while (!s.empty() && (isBlank(s.front()) || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (isBlank(s.back()) || s.back() == '\r')) s.remove_suffix(1);
-  return std::string(s);
-}
+std::string trimmed(std::string_view s) { return std::string(text::trimBlanks(s)); }
 
 /// One corner of the file: 0-based indices, -1 for an absent texcoord or normal.
 struct CornerKey {
