@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the unit tests with sanitizers and runs them:
 #   address,undefined: every unit test (softgpu_tests);
-#   thread: the tests that render with several worker threads (PipelineApi.Thread*, which
-#           compares 1, 2, 3 and 8 threads, PipelineAllocation, which renders with 2, and
-#           PipelineHiddenSurface, which renders with 1 to 3).
+#   thread: the tests that render with several worker threads, built alone as
+#           softgpu_thread_tests: PipelineApi.Thread* (compares 1, 2, 3 and 8 threads),
+#           PipelineAllocation (renders with 2) and PipelineHiddenSurface (1 to 3).
 # The llvmpipe oracle and CLI tests run in scripts/test.sh only: OSMesa's own allocations
 # are not ours to check, and the CLI tests exercise the same library code.
 # Usage: scripts/sanitize.sh [address|thread]...   (default: both)
@@ -14,15 +14,16 @@ kinds=("$@")
 ((${#kinds[@]})) || kinds=(address thread)
 for kind in "${kinds[@]}"; do
   case "$kind" in
-    address) flags="address,undefined"; filter="*" ;;
-    thread) flags="thread"; filter="PipelineApi.Thread*:PipelineAllocation.*:PipelineHiddenSurface.*" ;;
+    address) flags="address,undefined"; target=softgpu_tests; filter="*" ;;
+    thread) flags="thread"; target=softgpu_thread_tests
+            filter="PipelineApi.Thread*:PipelineAllocation.*:PipelineHiddenSurface.*" ;;
     *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
   esac
   build="$root/build/sanitize-$kind"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGPU_SANITIZE="$flags" \
         -DSOFTGPU_BUILD_BENCH=OFF > /dev/null
-  cmake --build "$build" -j"$(nproc)" --target softgpu_tests
-  echo "== softgpu_tests under -fsanitize=$flags (filter $filter)"
+  cmake --build "$build" -j"$(nproc)" --target "$target"
+  echo "== $target under -fsanitize=$flags (filter $filter)"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 TSAN_OPTIONS=halt_on_error=1 \
-    "$build/tests/softgpu_tests" --gtest_filter="$filter" --gtest_brief=1
+    "$build/tests/$target" --gtest_filter="$filter" --gtest_brief=1
 done
