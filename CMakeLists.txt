@@ -19,6 +19,8 @@ include(cmake/SoftgpuOptions.cmake)
 
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# Debian's libtinygltf-dev builds tinygltf as a shared library (with its JSON parser inside).
+find_package(TinyGLTF REQUIRED)
 # Debian's libstb-dev ships the stb implementations compiled as libstb, with headers in stb/.
 find_library(SOFTGPU_STB_LIBRARY stb REQUIRED)
 add_library(stb UNKNOWN IMPORTED)
@@ -36,7 +38,7 @@ target_include_directories(softgpu
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(softgpu PUBLIC cxx_std_20)
-target_link_libraries(softgpu PUBLIC Threads::Threads PRIVATE tinyobjloader::tinyobjloader stb
+target_link_libraries(softgpu PUBLIC Threads::Threads PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF stb
                                              OpenEXR::OpenEXR PNG::PNG)
 softgpu_apply_options(softgpu)
 

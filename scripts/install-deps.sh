@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages softgpu needs, only those that are missing (so repeated runs
 # are fast and need no network). With arguments, those packages instead (scripts/fuzz.sh).
 set -euo pipefail
-packages=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libstb-dev
+packages=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libstb-dev
           libcli11-dev libosmesa6-dev libopenexr-dev libpng-dev)
 (($#)) && packages=("$@")
 missing=()

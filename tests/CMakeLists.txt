@@ -8,6 +8,18 @@ add_executable(softgpu_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main stb)
 target_include_directories(softgpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(softgpu_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The project's model collection (../shared/models next to the checkout, or next to the
+# worktrees' directory) with the glTF samples; the tests that read it skip when it is absent.
+set(SOFTGPU_SHARED_MODELS "" CACHE PATH "Directory of the shared models (with gltf/ inside)")
+if(NOT SOFTGPU_SHARED_MODELS)
+  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/models ${PROJECT_SOURCE_DIR}/../../shared/models)
+    if(EXISTS ${candidate}/gltf)
+      get_filename_component(SOFTGPU_SHARED_MODELS ${candidate} ABSOLUTE)
+      break()
+    endif()
+  endforeach()
+endif()
+target_compile_definitions(softgpu_tests PRIVATE SOFTGPU_SHARED_MODELS="${SOFTGPU_SHARED_MODELS}")
 softgpu_apply_options(softgpu_tests)
 gtest_discover_tests(softgpu_tests DISCOVERY_TIMEOUT 60)
 
