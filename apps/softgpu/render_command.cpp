@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <span>
 #include <sstream>
@@ -250,8 +251,9 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   addParsedOption(cmd, "--light", o.settings.lightDir, parseDirection, "X,Y,Z",
                   "view-space direction towards the light (default " + text(defaults.lightDir) + ")");
   cmd.add_option("--texture", o.texture,
-                 "image file (PNG, JPEG, TGA, BMP, ...) as the model's base color texture; OBJ v = 0 is the "
-                 "image's bottom row. Needed by --shading texture; phong and gouraud multiply by it")
+                 "image file (PNG, JPEG, TGA, BMP, ...) as the model's base color texture (of the triangles whose "
+                 "MTL material names no map_Kd); OBJ v = 0 is the image's bottom row. Needed by --shading "
+                 "texture unless the materials name a map_Kd; phong and gouraud multiply by it")
       ->type_name("FILE");
   addParsedOption(
       cmd, "--filter", o.filter, [](std::string_view value) { return parseChoice(value, textureFilterChoices()); },
@@ -294,26 +296,39 @@ int runRender(const RenderOptions& o) {
     throw CLI::ValidationError("--depth-out", o.depthOut + " is also the PNG output");
 
   const Mesh mesh = loadModel(o.model);
-  // A model that names no texture takes --texture; one whose first textured material has a
-  // map_Kd takes that unless --texture overrides it.
-  std::string texturePath = o.texture;
-  if (texturePath.empty() && mesh.texcoords.size() == mesh.positions.size()) {
-    const auto textured = std::find_if(mesh.materials.begin(), mesh.materials.end(),
-                                       [](const Material& m) { return !m.diffuseTexture.empty(); });
-    if (textured != mesh.materials.end()) texturePath = textured->diffuseTexture.string();
-  }
-  if (o.settings.shading == ShadingMode::Texture && texturePath.empty())
-    throw CLI::ValidationError("--shading", "texture needs --texture FILE (the model's materials name no map_Kd)");
   MeshRenderSettings settings = o.settings;
-  if (!texturePath.empty()) {
-    const bool usesTexture = settings.shading == ShadingMode::Texture || settings.shading == ShadingMode::Phong ||
-                             settings.shading == ShadingMode::Flat || settings.shading == ShadingMode::Gouraud;
-    if (usesTexture && mesh.texcoords.size() != mesh.positions.size())
-      throw CLI::ValidationError("--texture", "the model " + (o.model.empty() ? std::string("teapot") : o.model) +
-                                                  " has no texture coordinates (every face corner needs a vt)");
-    settings.texture = loadTextureFile(texturePath);
-    settings.sampler = textureSampler(o.filter, o.wrap);
+  const bool usesTexture = settings.shading == ShadingMode::Texture || settings.shading == ShadingMode::Phong ||
+                           settings.shading == ShadingMode::Flat || settings.shading == ShadingMode::Gouraud;
+  const bool hasTexcoords = mesh.texcoords.size() == mesh.positions.size();
+  const std::string modelName = o.model.empty() ? std::string("teapot") : o.model;
+  // Each material's map_Kd is its own texture; --texture is the texture of every triangle
+  // whose material names none (and of triangles without material).
+  if (usesTexture && std::any_of(mesh.materials.begin(), mesh.materials.end(),
+                                 [](const Material& m) { return !m.diffuseTexture.empty(); })) {
+    if (!hasTexcoords) {
+      std::cerr << "softgpu: warning: " << modelName
+                << " has no texture coordinates (every face corner needs a vt): its materials' map_Kd are not used\n";
+    } else {
+      std::map<std::filesystem::path, std::shared_ptr<const Texture>> loaded;  // each file once
+      settings.materialTextures.resize(mesh.materials.size());
+      for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
+        const std::filesystem::path& file = mesh.materials[i].diffuseTexture;
+        if (file.empty()) continue;
+        auto& texture = loaded[file];
+        if (!texture) texture = loadTextureFile(file.string());
+        settings.materialTextures[i] = texture;
+      }
+    }
   }
+  if (settings.shading == ShadingMode::Texture && o.texture.empty() && settings.materialTextures.empty())
+    throw CLI::ValidationError("--shading", "texture needs --texture FILE (the model's materials name no map_Kd)");
+  if (!o.texture.empty()) {
+    if (usesTexture && !hasTexcoords)
+      throw CLI::ValidationError("--texture", "the model " + modelName +
+                                                  " has no texture coordinates (every face corner needs a vt)");
+    settings.texture = loadTextureFile(o.texture);
+  }
+  if (!o.texture.empty() || !settings.materialTextures.empty()) settings.sampler = textureSampler(o.filter, o.wrap);
   if (o.size) {
     settings.width = o.size->width;
     settings.height = o.size->height;

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "shading/mesh_shaders.hpp"
 #include "softgpu/device.hpp"
@@ -154,13 +156,45 @@ Camera frameBounds(const Bounds& bounds) {
   return cam;
 }
 
+namespace {
+
+/// Consecutive triangles with the same material: one draw of the frame.
+struct TriangleRun {
+  std::uint32_t material = Mesh::kDefaultMaterial;
+  std::uint32_t firstTriangle = 0;
+  std::uint32_t triangleCount = 0;
+};
+
+/// The runs of triangles with the same material in triangle (file) order, so that drawing them
+/// one after the other draws what one draw of the whole mesh would. An index out of range (or
+/// a triangle past the end of triangleMaterials) counts as no material.
+std::vector<TriangleRun> materialRuns(const Mesh& mesh, std::uint32_t triangleCount) {
+  std::vector<TriangleRun> runs;
+  for (std::uint32_t t = 0; t < triangleCount; ++t) {
+    std::uint32_t m = t < mesh.triangleMaterials.size() ? mesh.triangleMaterials[t] : Mesh::kDefaultMaterial;
+    if (m >= mesh.materials.size()) m = Mesh::kDefaultMaterial;
+    if (runs.empty() || runs.back().material != m) runs.push_back({m, t, 0});
+    ++runs.back().triangleCount;
+  }
+  return runs;
+}
+
+/// One draw of a frame: a run of triangles with its material's uniforms and pipeline.
+struct MaterialDraw {
+  const ModeDraw* draw = nullptr;
+  render::MeshUniforms uniforms;
+  std::uint32_t firstIndex = 0;
+  std::uint32_t indexCount = 0;
+};
+
+}  // namespace
+
 struct MeshRenderer::Impl {
   Device& device;
   MeshRenderSettings settings;
   Buffer vertexBuffer, indexBuffer;
-  std::uint32_t indexCount = 0;
-  std::unique_ptr<ModeDraw> draw;
-  render::MeshUniforms uniforms;
+  std::unique_ptr<ModeDraw> plainDraw, texturedDraw;
+  std::vector<MaterialDraw> draws;  ///< in triangle order; one covering the mesh without materials
   Image color, depth;
   Image multisampleColor, multisampleDepth;  ///< the render target when settings.samples > 1
   CommandBuffer commands;
@@ -170,17 +204,46 @@ struct MeshRenderer::Impl {
   Impl(Device& d, const Mesh& mesh, const MeshRenderSettings& s)
       : device(d), settings(s), color(Format::RGBA8_UNORM, s.width, s.height), depth(Format::D32_FLOAT, s.width, s.height) {
     if (!(s.opacity >= 0.0f && s.opacity <= 1.0f)) throw ApiError("MeshRenderer: opacity must lie in [0, 1]");
-    const bool textured = s.texture && (s.shading == ShadingMode::Texture || s.shading == ShadingMode::Phong ||
-                                        s.shading == ShadingMode::Flat || s.shading == ShadingMode::Gouraud);
-    if (s.shading == ShadingMode::Texture && !s.texture) throw ApiError("MeshRenderer: texture shading needs a texture");
-    if (textured && mesh.texcoords.size() != mesh.positions.size())
-      throw ApiError("MeshRenderer: the mesh has no texture coordinates (every face corner needs a vt) for its texture");
+    if (s.materialTextures.size() > mesh.materials.size())
+      throw ApiError("MeshRenderer: " + std::to_string(s.materialTextures.size()) + " material textures for " +
+                     std::to_string(mesh.materials.size()) + " materials");
+    const bool textureMode = s.shading == ShadingMode::Texture;
+    const bool usesTextures = textureMode || s.shading == ShadingMode::Phong || s.shading == ShadingMode::Flat ||
+                              s.shading == ShadingMode::Gouraud;
     std::vector<render::MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
     buildVertices(mesh, s.shading == ShadingMode::Flat, vertices, indices);
     vertexBuffer = Buffer::fromVector(vertices);
     indexBuffer = Buffer::fromVector(indices);
-    indexCount = static_cast<std::uint32_t>(indices.size() / 3 * 3);
+    const auto triangleCount = static_cast<std::uint32_t>(indices.size() / 3);
+
+    // Materials apply where textures do; every other mode draws the whole mesh in one go.
+    const bool materials = s.useMaterials && usesTextures && !mesh.triangleMaterials.empty();
+    const std::vector<TriangleRun> runs =
+        materials ? materialRuns(mesh, triangleCount) : std::vector<TriangleRun>{{Mesh::kDefaultMaterial, 0, triangleCount}};
+    struct Look {
+      vec3 color;
+      float opacity;
+      const Texture* texture;
+    };
+    std::vector<Look> looks;
+    looks.reserve(runs.size());
+    bool anyTextured = false, anyPlain = false;
+    for (const TriangleRun& run : runs) {
+      Look look{s.color, s.opacity, usesTextures ? s.texture.get() : nullptr};
+      if (run.material != Mesh::kDefaultMaterial) {
+        const Material& m = mesh.materials[run.material];
+        look.color = m.diffuse;
+        look.opacity = s.opacity * m.opacity;
+        if (run.material < s.materialTextures.size() && s.materialTextures[run.material])
+          look.texture = s.materialTextures[run.material].get();
+      }
+      (look.texture ? anyTextured : anyPlain) = true;
+      looks.push_back(look);
+    }
+    if (textureMode && !anyTextured) throw ApiError("MeshRenderer: texture shading needs a texture");
+    if (anyTextured && mesh.texcoords.size() != mesh.positions.size())
+      throw ApiError("MeshRenderer: the mesh has no texture coordinates (every face corner needs a vt) for its texture");
 
     PipelineState state;
     state.vertexLayout.bindings = {{0, sizeof(render::MeshVertex), InputRate::Vertex}};
@@ -200,9 +263,22 @@ struct MeshRenderer::Impl {
       multisampleColor = Image(Format::RGBA8_UNORM, s.width, s.height, s.samples);
       multisampleDepth = Image(Format::D32_FLOAT, s.width, s.height, s.samples);
     }
-    draw = makeModeDraw(s.shading, textured, device, state);
-    uniforms = makeUniforms(s);
-    if (textured) uniforms.albedo = SampledTexture(*s.texture, Sampler(s.sampler));
+    if (anyTextured) texturedDraw = makeModeDraw(s.shading, true, device, state);
+    // The texture mode shows a triangle without a texture as if its texture were white.
+    if (anyPlain) plainDraw = makeModeDraw(textureMode ? ShadingMode::Unlit : s.shading, false, device, state);
+
+    const render::MeshUniforms base = makeUniforms(s);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      MaterialDraw draw;
+      draw.uniforms = base;
+      draw.uniforms.color = textureMode ? vec3{1.0f} : looks[i].color;
+      draw.uniforms.opacity = looks[i].opacity;
+      draw.draw = looks[i].texture ? texturedDraw.get() : plainDraw.get();
+      if (looks[i].texture) draw.uniforms.albedo = SampledTexture(*looks[i].texture, Sampler(s.sampler));
+      draw.firstIndex = runs[i].firstTriangle * 3;
+      draw.indexCount = runs[i].triangleCount * 3;
+      draws.push_back(draw);
+    }
   }
 
   void render() {
@@ -217,10 +293,12 @@ struct MeshRenderer::Impl {
     commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
                                          : RenderTarget::of(&color, &depth),
                             clear);
-    draw->record(commands, uniforms);
-    commands.bindVertexBuffer(0, vertexBuffer);
-    commands.bindIndexBuffer(indexBuffer, IndexType::U32);
-    commands.drawIndexed(indexCount);
+    for (const MaterialDraw& draw : draws) {
+      draw.draw->record(commands, draw.uniforms);
+      commands.bindVertexBuffer(0, vertexBuffer);
+      commands.bindIndexBuffer(indexBuffer, IndexType::U32);
+      commands.drawIndexed(draw.indexCount, 1, draw.firstIndex);
+    }
     commands.endRendering();
     if (multisampled) {
       commands.resolveImage(multisampleColor, color, ResolveMode::Average);
@@ -228,7 +306,8 @@ struct MeshRenderer::Impl {
     }
     const Fence fence = device.queue().submit(commands);
     fence.wait();
-    stats = fence.drawStatistics().at(0);
+    stats = {};
+    for (const PipelineStatistics& drawStats : fence.drawStatistics()) stats += drawStats;
     timings = fence.stageTimings();
     if (settings.shading == ShadingMode::Depth) writeDepthPreview(depth, color);
   }

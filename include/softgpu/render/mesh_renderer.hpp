@@ -3,8 +3,9 @@
 #pragma once
 
 #include <memory>
-#include <string_view>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include "softgpu/image.hpp"
 #include "softgpu/math.hpp"
@@ -63,9 +64,22 @@ struct MeshRenderSettings {
   float opacity = 1.0f;
   /// The base color texture (texel row 0 = t = 0, so OBJ v = 0 is row 0): the texture mode
   /// shows it alone; phong and gouraud multiply the material color by it. The mesh needs
-  /// texture coordinates then. Null: no texture (the texture mode then fails).
+  /// texture coordinates then. Null: no texture (the texture mode then fails unless a
+  /// material gives one).
   std::shared_ptr<const Texture> texture;
-  /// How the texture is sampled (default: trilinear, repeat).
+  /// The materials of the mesh (Mesh::materials, Mesh::triangleMaterials) in the phong, flat,
+  /// gouraud and texture modes: a material's triangles take its Kd as their color, its `d` times
+  /// `opacity` as their alpha, and its materialTextures entry (or, when that is null, `texture`)
+  /// as their texture; triangles without a material take `color` and `texture`. In the texture
+  /// mode a triangle without any texture is white. The triangles still draw in file order (one
+  /// draw per run of consecutive triangles with the same material). Off: `color` and `texture`
+  /// for the whole mesh, as for a mesh without materials.
+  bool useMaterials = true;
+  /// The diffuse texture (MTL map_Kd) of each mesh material, indexed as Mesh::materials (so at
+  /// most that many entries); a null or missing entry is a material without a texture. The
+  /// textures must outlive the renderer.
+  std::vector<std::shared_ptr<const Texture>> materialTextures;
+  /// How the textures are sampled (default: trilinear, repeat).
   SamplerState sampler = SamplerState::preset(Filter::Linear, true, 1.0f, AddressMode::Repeat);
   /// Samples per pixel (1, 2, 4, 8 or 16): above 1 the frame renders multisampled and is
   /// resolved (color and depth averaged) into color() and depth().
@@ -75,6 +89,8 @@ struct MeshRenderSettings {
 /// Holds the GPU-side copy of a mesh and renders frames of it.
 class MeshRenderer {
  public:
+  /// Throws ApiError when the texture mode has no texture, a texture is given for a mesh
+  /// without texture coordinates, or there are more materialTextures than materials.
   MeshRenderer(Device& device, const Mesh& mesh, const MeshRenderSettings& settings);
   ~MeshRenderer();
   MeshRenderer(const MeshRenderer&) = delete;
@@ -83,14 +99,12 @@ class MeshRenderer {
   /// Renders one frame and waits for it.
   void renderFrame();
 
-  /// Throws ApiError when the texture mode has no texture, or a texture is given for a mesh
-  /// without texture coordinates.
   /// The last frame as RGBA8 UNORM (values written as the shading computes them, as
   /// llvmpipe's reference does; id mode holds the 24-bit id in RGB), row 0 = top.
   const Image& color() const;
   /// Window depth of the last frame, one float per pixel, row 0 = top (1 where nothing was drawn).
   const Image& depth() const;
-  /// Statistics of the last frame's draw.
+  /// Statistics of the last frame's draws, summed.
   const PipelineStatistics& statistics() const;
   /// Frontend and backend time of the last frame.
   const StageTimings& stageTimings() const;
