@@ -117,6 +117,20 @@ std::string trimmed(std::string s) {
   return s;
 }
 
+// tinygltf's message for a file it refuses, with JSON syntax errors said as such.
+std::string describeParseError(const std::string& err) {
+  if (err.empty()) return "not a valid glTF file";
+  std::string message = trimmed(err);
+  const std::string nlohmann = "[json.exception.parse_error.101] ";
+  if (const std::size_t at = message.find(nlohmann); at != std::string::npos) {
+    return "malformed JSON: " + message.substr(at + nlohmann.size());
+  }
+  if (message.find("json.exception") != std::string::npos || message.find("JSON") != std::string::npos) {
+    return "malformed JSON: " + message;
+  }
+  return message;
+}
+
 void checkExtensions(const Context& context) {
   const auto& supported = supportedGltfExtensions();
   const auto known = [&](const std::string& e) { return std::find(supported.begin(), supported.end(), e) != supported.end(); };
@@ -157,6 +171,7 @@ Scene loadGltf(const fs::path& path, const GltfLoadOptions& options, std::vector
   std::string error;
   if (!readFile(path, std::min<std::size_t>(options.maxBytes, 0xFFFFFFFFu), bytes, error)) context.fail(error);
   if (bytes.empty()) context.fail("empty file");
+  context.charge(bytes.size(), "the file");
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (binary && bytes.size() >= 20) {
@@ -184,8 +199,9 @@ Scene loadGltf(const fs::path& path, const GltfLoadOptions& options, std::vector
       start = end + 1;
     }
   }
-  if (!ok) context.fail(trimmed(err.empty() ? "not a valid glTF file" : err));
+  if (!ok) context.fail(describeParseError(err));
   bytes = {};
+  for (const tinygltf::Buffer& buffer : model.buffers) context.charge(buffer.data.size(), "the buffers");
 
   checkVersion(context);
   checkExtensions(context);

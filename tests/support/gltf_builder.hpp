@@ -85,6 +85,29 @@ class GltfBuilder {
     return s + "}";
   }
 
+  /// The same as a .glb: the JSON chunk (its buffer 0 without a uri) and the BIN chunk.
+  std::string glb(const std::string& body) const {
+    std::string text = json(body);
+    const std::string uri = ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"";
+    if (!bin.empty()) text.erase(text.find(uri), uri.size());
+    while (text.size() % 4) text += ' ';
+    std::string chunk = bin;
+    while (chunk.size() % 4) chunk += '\0';
+    std::string out = "glTF";
+    const auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+    u32(2);
+    u32(static_cast<std::uint32_t>(12 + 8 + text.size() + (chunk.empty() ? 0 : 8 + chunk.size())));
+    u32(static_cast<std::uint32_t>(text.size()));
+    u32(0x4E4F534A);  // "JSON"
+    out += text;
+    if (!chunk.empty()) {
+      u32(static_cast<std::uint32_t>(chunk.size()));
+      u32(0x004E4942);  // "BIN\0"
+      out += chunk;
+    }
+    return out;
+  }
+
   std::string bin;
   std::vector<std::string> views, accessors;
 
