@@ -1,6 +1,7 @@
 // LitRenderer: the forward and deferred paths of include/softgpu/render/deferred.hpp on the
 // public pipeline API. The deferred frame is two submissions: the geometry pass into the
-// G-buffer, then (after uploading the G-buffer images as textures) the lighting pass.
+// G-buffer, then the tiled lighting pass, whose shader reads the G-buffer images directly.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -10,7 +11,6 @@
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
 #include "softgpu/render/deferred.hpp"
-#include "softgpu/texture.hpp"
 
 namespace softgpu {
 
@@ -32,13 +32,12 @@ PipelineState surfaceState(CullMode cull, bool reverseZ) {
   return state;
 }
 
-/// Light rectangles: no vertex input, no culling, additive, depth-tested (not written)
-/// against the G-buffer depth at the sphere's nearest depth.
-PipelineState lightState(bool reverseZ) {
+/// Tile rectangles: no vertex input, no culling, no depth, added to the accumulation target
+/// (which holds the ambient term).
+PipelineState lightState() {
   PipelineState state;
   state.topology = Topology::TriangleList;
   state.cullMode = CullMode::None;
-  state.depth = {true, false, reverseZ ? CompareOp::GreaterOrEqual : CompareOp::LessOrEqual};
   state.colorBlend.attachments[0] = ColorBlendAttachment::additive();
   return state;
 }
@@ -50,7 +49,8 @@ class PathPipelines {
   virtual void recordGeometry(CommandBuffer& commands, const SurfaceUniforms& u) const = 0;
   virtual void recordForward(CommandBuffer& commands, const SurfaceUniforms& u, const ViewPointLight* lights,
                              std::uint32_t count) const = 0;
-  virtual void recordLights(CommandBuffer& commands, const LightPassUniforms& u) const = 0;
+  virtual void recordLights(CommandBuffer& commands, const LightPassUniforms& u, const render::LightTile* tiles,
+                            const std::uint32_t* lightIndices, int tileSize) const = 0;
 };
 
 template <class Model> class ModelPipelines final : public PathPipelines {
@@ -58,7 +58,7 @@ template <class Model> class ModelPipelines final : public PathPipelines {
   ModelPipelines(Device& device, const LitRenderSettings& s)
       : geometry_(device.createPipeline<render::GeometryPassShader<Model>>(surfaceState(s.cull, s.reverseZ))),
         forward_(device.createPipeline<render::ForwardShader<Model>>(surfaceState(s.cull, s.reverseZ))),
-        lights_(device.createPipeline<render::LightVolumeShader<Model>>(lightState(s.reverseZ))) {}
+        lights_(device.createPipeline<render::TiledLightShader<Model>>(lightState())) {}
 
   void recordGeometry(CommandBuffer& commands, const SurfaceUniforms& u) const override {
     commands.bindPipeline(geometry_);
@@ -69,15 +69,16 @@ template <class Model> class ModelPipelines final : public PathPipelines {
     commands.bindPipeline(forward_);
     commands.setUniforms(render::ForwardShader<Model>{u, lights, count});
   }
-  void recordLights(CommandBuffer& commands, const LightPassUniforms& u) const override {
+  void recordLights(CommandBuffer& commands, const LightPassUniforms& u, const render::LightTile* tiles,
+                    const std::uint32_t* lightIndices, int tileSize) const override {
     commands.bindPipeline(lights_);
-    commands.setUniforms(render::LightVolumeShader<Model>{u});
+    commands.setUniforms(render::TiledLightShader<Model>{u, tiles, lightIndices, tileSize});
   }
 
  private:
   Pipeline<render::GeometryPassShader<Model>> geometry_;
   Pipeline<render::ForwardShader<Model>> forward_;
-  Pipeline<render::LightVolumeShader<Model>> lights_;
+  Pipeline<render::TiledLightShader<Model>> lights_;
 };
 
 std::unique_ptr<PathPipelines> makePipelines(Device& device, const LitRenderSettings& s) {
@@ -87,17 +88,6 @@ std::unique_ptr<PathPipelines> makePipelines(Device& device, const LitRenderSett
   throw ApiError("LitRenderer: unknown lighting model " + std::to_string(static_cast<int>(s.model)));
 }
 
-/// A texture the lighting pass reads a G-buffer image through: linear rows, so an upload
-/// is one memcpy per row.
-Texture gbufferTexture(Format format, int width, int height) {
-  TextureDesc d;
-  d.format = format;
-  d.width = width;
-  d.height = height;
-  d.layout = TextureLayout::Linear;
-  return Texture(d);
-}
-
 }  // namespace
 
 struct LitRenderer::Impl {
@@ -105,9 +95,18 @@ struct LitRenderer::Impl {
   LitRenderSettings settings;
   GBuffer gbuffer;
   Image color;
-  Texture albedoTexture, normalTexture, materialTexture, depthTexture;
   std::unique_ptr<PathPipelines> pipelines;
   std::vector<ViewPointLight> viewLights;
+  /// Light binning of the deferred path: per tile of kTileSize pixels, the lights whose
+  /// screen rectangle touches it (a counting sort into lightIndices), and the tiles with any.
+  static constexpr int kTileSize = 16;
+  int tilesX = 0, tilesY = 0;
+  std::vector<std::uint32_t> tileCounts, tileOffsets, lightIndices;
+  std::vector<render::LightTile> litTiles;
+  struct TileRange {
+    int x0, y0, x1, y1;  ///< tiles [x0, x1) x [y0, y1)
+  };
+  std::vector<TileRange> lightTiles;
   CommandBuffer commands;
   std::uint64_t fragments = 0;
 
@@ -119,13 +118,52 @@ struct LitRenderer::Impl {
     gbuffer.normal = Image(Format::RGBA8_UNORM, s.width, s.height);
     gbuffer.material = Image(Format::RGBA8_UNORM, s.width, s.height);
     gbuffer.depth = Image(Format::D32_FLOAT, s.width, s.height);
-    if (s.path == RenderPath::Deferred) {
-      albedoTexture = gbufferTexture(Format::RGBA8_UNORM, s.width, s.height);
-      normalTexture = gbufferTexture(Format::RGBA8_UNORM, s.width, s.height);
-      materialTexture = gbufferTexture(Format::RGBA8_UNORM, s.width, s.height);
-      depthTexture = gbufferTexture(Format::D32_FLOAT, s.width, s.height);
-    }
     pipelines = makePipelines(device, s);
+    tilesX = (s.width + kTileSize - 1) / kTileSize;
+    tilesY = (s.height + kTileSize - 1) / kTileSize;
+    tileCounts.resize(static_cast<std::size_t>(tilesX) * tilesY);
+    tileOffsets.resize(tileCounts.size());
+  }
+
+  /// The tiles a light's screen rectangle touches (empty when it is wholly off screen).
+  TileRange tilesOf(const ViewPointLight& l, const mat4& projection) const {
+    const render::LightRect r = render::lightRect(l, projection, settings.reverseZ);
+    if (!(r.x1 >= r.x0 && r.y1 >= r.y0)) return {0, 0, 0, 0};
+    const float w = float(settings.width), h = float(settings.height);
+    // NDC to pixels (y down), widened to whole pixels.
+    const int px0 = std::max(0, int(std::floor((r.x0 + 1.0f) * 0.5f * w)));
+    const int px1 = std::min(settings.width, int(std::ceil((r.x1 + 1.0f) * 0.5f * w)));
+    const int py0 = std::max(0, int(std::floor((1.0f - r.y1) * 0.5f * h)));
+    const int py1 = std::min(settings.height, int(std::ceil((1.0f - r.y0) * 0.5f * h)));
+    if (px1 <= px0 || py1 <= py0) return {0, 0, 0, 0};
+    return {px0 / kTileSize, py0 / kTileSize, (px1 - 1) / kTileSize + 1, (py1 - 1) / kTileSize + 1};
+  }
+
+  /// Bins the view-space lights to tiles; fills lightIndices and litTiles.
+  void binLights(const mat4& projection) {
+    std::fill(tileCounts.begin(), tileCounts.end(), 0u);
+    lightTiles.resize(viewLights.size());
+    for (std::size_t i = 0; i < viewLights.size(); ++i) {
+      const TileRange t = lightTiles[i] = tilesOf(viewLights[i], projection);
+      for (int ty = t.y0; ty < t.y1; ++ty)
+        for (int tx = t.x0; tx < t.x1; ++tx) ++tileCounts[static_cast<std::size_t>(ty) * tilesX + tx];
+    }
+    std::uint32_t total = 0;
+    litTiles.clear();
+    for (int ty = 0; ty < tilesY; ++ty)
+      for (int tx = 0; tx < tilesX; ++tx) {
+        const std::size_t k = static_cast<std::size_t>(ty) * tilesX + tx;
+        tileOffsets[k] = total;
+        if (tileCounts[k] > 0) litTiles.push_back({tx * kTileSize, ty * kTileSize, total, tileCounts[k]});
+        total += tileCounts[k];
+      }
+    lightIndices.resize(total);
+    for (std::size_t i = 0; i < viewLights.size(); ++i) {
+      const TileRange& t = lightTiles[i];
+      for (int ty = t.y0; ty < t.y1; ++ty)
+        for (int tx = t.x0; tx < t.x1; ++tx)
+          lightIndices[tileOffsets[static_cast<std::size_t>(ty) * tilesX + tx]++] = static_cast<std::uint32_t>(i);
+    }
   }
 
   float clearDepth() const { return settings.reverseZ ? 0.0f : 1.0f; }
@@ -201,26 +239,22 @@ struct LitRenderer::Impl {
     commands.endRendering();
     fragments = submit();
 
-    if (lights.empty()) return;
-    albedoTexture.upload(0, 0, gbuffer.albedo);
-    normalTexture.upload(0, 0, gbuffer.normal);
-    materialTexture.upload(0, 0, gbuffer.material);
-    depthTexture.upload(0, 0, gbuffer.depth);
-    const Sampler sampler{SamplerState{}};
+    binLights(camera.projection);
+    if (litTiles.empty()) return;
     LightPassUniforms u;
     u.projection = camera.projection;
     u.inverseProjection = mat4(inverse(dmat4(camera.projection)));
     u.viewportSize = {float(settings.width), float(settings.height)};
     u.reverseZ = settings.reverseZ;
     u.lights = viewLights.data();
-    u.albedo = SampledTexture(albedoTexture, sampler);
-    u.normal = SampledTexture(normalTexture, sampler);
-    u.material = SampledTexture(materialTexture, sampler);
-    u.depth = SampledTexture(depthTexture, sampler);
+    u.albedo = &gbuffer.albedo;
+    u.normal = &gbuffer.normal;
+    u.material = &gbuffer.material;
+    u.depth = &gbuffer.depth;
     commands.reset();
-    commands.beginRendering(RenderTarget::of(&color, &gbuffer.depth));
-    pipelines->recordLights(commands, u);
-    commands.draw(6, static_cast<std::uint32_t>(viewLights.size()));
+    commands.beginRendering(RenderTarget::of(&color));
+    pipelines->recordLights(commands, u, litTiles.data(), lightIndices.data(), kTileSize);
+    commands.draw(6 * static_cast<std::uint32_t>(litTiles.size()));
     commands.endRendering();
     fragments += submit();
   }

@@ -4,20 +4,22 @@
 // differ in cost:
 //
 //   Forward:  one pass; every fragment loops over all N lights: cost ~ pixels * overdraw * N.
-//   Deferred: a geometry pass writes the G-buffer (multiple render targets, below); the
-//             G-buffer images are uploaded as textures (Texture::upload, linear layout: one
-//             memcpy per row); then a lighting pass draws one screen rectangle per light
-//             (the projected bounds of its sphere of influence, depth-tested against the
-//             G-buffer depth), additively blended into the light accumulation target:
-//             cost ~ pixels + sum over lights of the pixels their rectangle covers.
+//   Deferred: a geometry pass writes the G-buffer (multiple render targets, below); then a
+//             tiled lighting pass: each light's screen rectangle (the projected bounds of
+//             its sphere of influence) is binned on the CPU to 16x16-pixel tiles, and one
+//             rectangle per tile with any light is drawn, additively blended into the light
+//             accumulation target; its fragments read their G-buffer pixel once (directly,
+//             Image::texel: no copy into textures, nothing to filter) and loop over their
+//             tile's lights only: cost ~ pixels + sum over lights of the pixels of the tiles
+//             their rectangle touches.
 //
 // G-buffer layout (GBuffer below), 28 bytes per pixel:
 //   RT0 RGBA8_UNORM   albedo.rgb (linear), a = 1 (reserved: occlusion)
 //   RT1 RGBA8_UNORM   view-space normal, octahedral encoding, each of its two coordinates a
 //                     16-bit UNORM split into two bytes: (x high, x low, y high, y low).
-//                     16 bits per coordinate keep the normal within ~5e-5 rad, finer than
+//                     16 bits per coordinate keep the normal within 1e-4 rad, finer than
 //                     RG16_FLOAT (11 significant bits near +-1) at the same 4 bytes, and RGBA8
-//                     is the format the backend writes and texelFetch reads vectorized.
+//                     is the format the backend writes lane-parallel.
 //   RT2 RGBA8_UNORM   material: r = Blinn-Phong specular strength, g = roughness,
 //                     b = metallic, a = 1 (roughness and metallic for a PBR lighting model)
 //   RT3 RGBA32_FLOAT  light accumulation: the geometry pass writes the ambient term, the

@@ -1,20 +1,23 @@
 // The shaders of the forward and deferred paths (include/softgpu/render/deferred.hpp), each a
 // template over the lighting model (point_lighting.hpp):
 //   GeometryPassShader  mesh draws -> the G-buffer (4 color outputs) and the ambient term
-//   LightVolumeShader   one screen rectangle per light (instanced), lit from the G-buffer
+//   TiledLightShader    one rectangle per lit screen tile, lit from the G-buffer by the
+//                       lights whose screen rectangles touch the tile
 //   ForwardShader       mesh draws lit by every light in a loop, per fragment
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstring>
 #include <cstdint>
 
 #include "gbuffer_encoding.hpp"
 #include "point_lighting.hpp"
 #include "softgpu/render/deferred.hpp"
-#include "softgpu/sampler.hpp"
+#include "softgpu/detail/lane_gather.hpp"
+#include "softgpu/image.hpp"
 #include "softgpu/shader.hpp"
-#include "softgpu/texture_functions.hpp"
 
 namespace softgpu::render {
 
@@ -87,8 +90,32 @@ struct LightPassUniforms {
   vec2 viewportSize{1.0f};
   bool reverseZ = false;
   const ViewPointLight* lights = nullptr;
-  SampledTexture albedo, normal, material, depth;  ///< the G-buffer, read with texelFetch
+  /// The G-buffer, read directly at each fragment's own pixel (no copy, no sampler): the
+  /// lighting pass writes none of these (depth is bound read-only).
+  const Image* albedo = nullptr;
+  const Image* normal = nullptr;
+  const Image* material = nullptr;
+  const Image* depth = nullptr;
 };
+
+/// The 32-bit texel of each lane's pixel (x, y) of a single-sample image with 4-byte texels.
+/// Lanes of partly covered quads may lie one past the right or bottom edge, which Image
+/// keeps allocated (its extra row) for exactly these whole-quad reads; their values are unused.
+template <class F> detail::IntT<F> loadPixelWords(const Image& image, const detail::IntT<F>& x, const detail::IntT<F>& y) {
+  const std::byte* base = image.texel(0, 0);
+  const std::size_t pitch = image.rowPitch();
+  return detail::generate<detail::IntT<F>>([&](int i) {
+    std::int32_t word;
+    std::memcpy(&word, base + static_cast<std::size_t>(detail::laneOf(y, i)) * pitch + 4 * detail::laneOf(x, i), 4);
+    return word;
+  });
+}
+
+/// RGBA8_UNORM texels to floats, code / 255 as decodeColor gives them.
+template <class F> vec4T<F> unpackRgba8(const detail::IntT<F>& w) {
+  const auto channel = [&](int shift) { return detail::toFloat<F>((w >> shift) & 255) / F(255.0f); };
+  return {channel(0), channel(8), channel(16), channel(24)};
+}
 
 /// The screen rectangle (NDC x0, y0, x1, y1) and window depth of a light's sphere of
 /// influence: the projected corners of its view-space bounding box (a convex hull of the
@@ -125,45 +152,53 @@ inline LightRect lightRect(const ViewPointLight& l, const mat4& projection, bool
   return rect;
 }
 
-template <class Model> struct LightVolumeShader {
-  /// The light travels as flat varyings, so every lane of a batch sees the same light.
-  template <class F> struct Varyings {
-    vec3T<F> position;
-    vec3T<F> color;
-    F range;
-  };
-  static constexpr std::array<Interpolation, 7> interpolation{
-      Interpolation::Flat, Interpolation::Flat, Interpolation::Flat, Interpolation::Flat,
-      Interpolation::Flat, Interpolation::Flat, Interpolation::Flat};
-  LightPassUniforms u;
+/// A screen tile of the lighting pass and its lights: lightIndices[offset .. offset + count).
+struct LightTile {
+  std::int32_t x = 0, y = 0;  ///< top-left pixel
+  std::uint32_t offset = 0, count = 0;
+};
 
-  /// Instance i is light i; vertices 0..5 are the rectangle's two triangles.
+/// Tiled deferred lighting: one rectangle per screen tile that some light's rectangle
+/// touches (the renderer bins the lights' lightRect()s to tiles on the CPU). Each fragment
+/// reads its G-buffer pixel once and loops over its tile's lights only; the loop count is
+/// the same for every lane of a batch, since a batch belongs to one primitive, so one tile.
+template <class Model> struct TiledLightShader {
+  template <class F> struct Varyings {};
+  LightPassUniforms u;
+  const LightTile* tiles = nullptr;
+  const std::uint32_t* lightIndices = nullptr;
+  int tileSize = 16;
+
+  /// Vertices 6 t .. 6 t + 5 are tile t's two triangles (primitives 2 t and 2 t + 1).
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
-    const ViewPointLight& l = u.lights[in.instanceIndex];
-    const LightRect rect = lightRect(l, u.projection, u.reverseZ);
+    const LightTile& t = tiles[in.vertexIndex / 6];
     static constexpr std::array<std::uint8_t, 6> kCorner{0, 1, 2, 2, 1, 3};
     const int corner = kCorner[in.vertexIndex % 6];
-    // An empty rectangle (the sphere wholly off screen) collapses to zero area: no fragments.
-    const float x1 = std::max(rect.x1, rect.x0), y1 = std::max(rect.y1, rect.y0);
-    clip = {(corner & 1) ? x1 : rect.x0, (corner & 2) ? y1 : rect.y0, rect.depth, 1.0f};
-    return {l.position, l.color, l.range};
+    const float px = std::min(float(t.x + ((corner & 1) ? tileSize : 0)), u.viewportSize.x);
+    const float py = std::min(float(t.y + ((corner & 2) ? tileSize : 0)), u.viewportSize.y);
+    clip = {px * (2.0f / u.viewportSize.x) - 1.0f, 1.0f - py * (2.0f / u.viewportSize.y), 0.5f, 1.0f};
+    return {};
   }
 
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     using detail::toInt;
-    const TexelCoord<F> texel{toInt(in.fragCoord.x), toInt(in.fragCoord.y), detail::IntT<F>(0)};
-    const detail::IntT<F> level(0);
-    const F depth = texelFetch(u.depth, texel, level).x;
-    const vec4T<F> albedo = texelFetch(u.albedo, texel, level);
-    const vec4T<F> material = texelFetch(u.material, texel, level);
+    const detail::IntT<F> x = toInt(in.fragCoord.x), y = toInt(in.fragCoord.y);  // centers at + 0.5
+    const F depth = std::bit_cast<F>(loadPixelWords<F>(*u.depth, x, y));
+    const vec4T<F> albedo = unpackRgba8<F>(loadPixelWords<F>(*u.albedo, x, y));
+    const vec4T<F> material = unpackRgba8<F>(loadPixelWords<F>(*u.material, x, y));
     SurfacePoint<F> s;
     s.position = viewPositionFromDepth(u.inverseProjection, u.viewportSize, in.fragCoord.x, in.fragCoord.y, depth);
-    s.normal = decodeNormal(texelFetch(u.normal, texel, level));
+    s.normal = decodeNormal(unpackRgba8<F>(loadPixelWords<F>(*u.normal, x, y)));
     s.albedo = albedo.xyz();
     s.specular = material.x;
     s.roughness = material.y;
     s.metallic = material.z;
-    const vec3T<F> c = Model::pointLight(s, PointLightSample<F>{in.varyings.position, in.varyings.color, in.varyings.range});
+    const LightTile& tile = tiles[in.primitiveId / 2];
+    vec3T<F> c(F(0.0f));
+    for (std::uint32_t i = 0; i < tile.count; ++i) {
+      const ViewPointLight& l = u.lights[lightIndices[tile.offset + i]];
+      c += Model::pointLight(s, PointLightSample<F>{vec3T<F>(l.position), vec3T<F>(l.color), F(l.range)});
+    }
     // Background pixels (depth at the clear value) have no surface (their reconstructed
     // position may be infinite, so select rather than multiply); alpha adds nothing.
     const Mask<F> background = depth == F(u.reverseZ ? 0.0f : 1.0f);
