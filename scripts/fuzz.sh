@@ -4,7 +4,7 @@
 # non-zero when any fuzzer finds a crash, a hang, a leak or a sanitizer report; the input that
 # did it is saved in build/fuzz/artifacts/.
 #   SOFTGPU_FUZZ_SECONDS   seconds per fuzzer (default 60)
-#   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl)
+#   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/fuzz"
@@ -12,7 +12,7 @@ seconds=${SOFTGPU_FUZZ_SECONDS:-60}
 targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl})
 
 # clang and its libFuzzer runtime, only for this script (the main build uses g++).
-"$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev cmake
+"$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev libtinygltf-dev cmake
 
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds

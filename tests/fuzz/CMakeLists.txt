@@ -15,9 +15,12 @@ endif()
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+# tinygltf is Debian's shared library, uninstrumented like OpenEXR (its JSON parser is inside).
+find_package(TinyGLTF REQUIRED)
 
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/io/*.cpp)
+file(GLOB GLTF_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/scene/gltf/*.cpp)
 add_library(fuzz_loaders STATIC
   ${IO_SOURCES}
   ${ROOT}/src/resources/format.cpp
@@ -25,6 +28,12 @@ add_library(fuzz_loaders STATIC
   ${ROOT}/src/scene/mesh.cpp
   ${ROOT}/src/scene/obj_loader.cpp
   ${ROOT}/src/scene/mtl_loader.cpp
+  ${ROOT}/src/scene/gltf_loader.cpp
+  ${GLTF_SOURCES}
+  ${ROOT}/src/scene/tangents.cpp
+  ${ROOT}/src/scene/animation.cpp
+  ${ROOT}/src/resources/texture.cpp
+  ${ROOT}/src/resources/mip_generation.cpp
   third_party_implementations.cpp)
 # stb_image calls memcpy(NULL, src, 0) for an empty PNG chunk: undefined by the letter of the C
 # standard, harmless in practice, and not ours to fix; every other check stays on.
@@ -32,9 +41,9 @@ set_source_files_properties(third_party_implementations.cpp PROPERTIES COMPILE_O
 target_include_directories(fuzz_loaders PUBLIC ${ROOT}/include ${ROOT}/src)
 target_compile_options(fuzz_loaders PUBLIC ${SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_loaders PUBLIC ${SANITIZERS})
-target_link_libraries(fuzz_loaders PUBLIC OpenEXR::OpenEXR PNG::PNG)
+target_link_libraries(fuzz_loaders PUBLIC OpenEXR::OpenEXR PNG::PNG TinyGLTF::TinyGLTF)
 
-foreach(target fuzz_stb_image fuzz_exr fuzz_obj_mtl)
+foreach(target fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -2,12 +2,8 @@
 // a base64 data: URI), buffer views and accessors over it, and the rest of the JSON as given.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -118,14 +114,5 @@ class GltfBuilder {
     return s;
   }
 };
-
-/// A scratch file under the test temp directory.
-inline std::filesystem::path writeScratch(const std::string& name, const std::string& bytes) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "softgpu_gltf_test";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path path = dir / name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
 
 }  // namespace softgpu::test

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../support/gltf_builder.hpp"
+#include "../support/gltf_scratch.hpp"
 #include "softgpu/scene/gltf_loader.hpp"
 
 namespace softgpu::scene {

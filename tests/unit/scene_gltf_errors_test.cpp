@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/gltf_builder.hpp"
+#include "../support/gltf_scratch.hpp"
 #include "softgpu/scene/gltf_loader.hpp"
 
 namespace softgpu::scene {

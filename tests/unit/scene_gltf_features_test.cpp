@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "../support/gltf_builder.hpp"
+#include "../support/gltf_scratch.hpp"
 #include "softgpu/format.hpp"
 #include "softgpu/io/image_file.hpp"
 #include "softgpu/scene/animation.hpp"

@@ -93,15 +93,16 @@ void loadAnimations(Context& context, Scene& scene) {
         context.fail(channel + " animates the weights of node " + std::to_string(ch.target_node) +
                      ", which has no morph targets");
       }
+      // Weights keys are scalars, one per morph target; the others vectors.
+      const int type = path == AnimationChannel::Path::Weights ? TINYGLTF_TYPE_SCALAR
+                       : components == 4                      ? TINYGLTF_TYPE_VEC4
+                                                              : TINYGLTF_TYPE_VEC3;
       int& used = samplerComponents[ch.sampler];
-      if (used >= 0 && used != components) {
-        context.fail(channel + ": sampler " + std::to_string(ch.sampler) + " is used for values of different sizes");
+      if (used >= 0 && (used != components || samplerType[ch.sampler] != type)) {
+        context.fail(channel + ": sampler " + std::to_string(ch.sampler) + " is used for values of different kinds");
       }
       used = components;
-      // Weights keys are scalars, one per morph target; the others vectors.
-      samplerType[ch.sampler] = path == AnimationChannel::Path::Weights ? TINYGLTF_TYPE_SCALAR
-                                : components == 4                      ? TINYGLTF_TYPE_VEC4
-                                                                       : TINYGLTF_TYPE_VEC3;
+      samplerType[ch.sampler] = type;
       out.channels.push_back({ch.sampler, ch.target_node, path});
     }
     out.samplers.resize(in.samplers.size());

@@ -43,6 +43,8 @@ TextureRef textureRef(TextureTable& table, const Info& info, bool srgb, const st
   ref.texture = table.get(info.index, srgb, what);
   ref.texCoord = info.texCoord;
   ref.transform = textureTransform(info.extensions);
+  const int set = ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
+  if (set > 1) table.warn(what + " uses TEXCOORD_" + std::to_string(set) + "; only TEXCOORD_0 and _1 are loaded");
   return ref;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "softgpu/error.hpp"
 #include "softgpu/format.hpp"
 #include "softgpu/io/image_file.hpp"
 
@@ -132,10 +133,15 @@ std::shared_ptr<const Texture> TextureTable::image(int index, bool srgb, const s
     desc.levels = 0;  // the full chain
     // The texels and their mips (a third more) come out of the budget before they are allocated.
     context_.charge(decoded.bytes().size() / 3 * 4 + 64, what + " image " + std::to_string(index));
-    auto texture = std::make_shared<Texture>(desc);
-    texture->upload(0, 0, inColorSpace(decoded, srgb));
-    texture->generateMipmaps();
-    result = std::move(texture);
+    try {
+      auto texture = std::make_shared<Texture>(desc);
+      if (srgb) texture->upload(0, 0, inColorSpace(decoded, srgb));
+      else texture->upload(0, 0, decoded);  // as decoded: no copy
+      texture->generateMipmaps();
+      result = std::move(texture);
+    } catch (const ApiError& e) {  // a texture larger than Texture allows (with loose image limits)
+      context_.fail(what + ": image " + std::to_string(index) + " cannot become a texture: " + e.what());
+    }
   } else {
     context_.warn(what + ": image " + std::to_string(index) +
                   (source.uri.empty() ? std::string() : " ('" + source.uri + "')") +

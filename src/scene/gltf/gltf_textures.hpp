@@ -27,6 +27,7 @@ class TextureTable {
   /// The Scene::textures index for glTF texture `texture` sampled as sRGB or linear; -1 (with a
   /// warning) when its image is missing or could not be read.
   int get(int texture, bool srgb, const std::string& what);
+  void warn(const std::string& what) const { context_.warn(what); }
 
  private:
   std::shared_ptr<const Texture> image(int image, bool srgb, const std::string& what);
