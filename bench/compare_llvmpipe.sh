@@ -22,8 +22,11 @@ R=${R:-5}
 N=${N:-20}
 SCENES=${SCENES:-"bunny ogre tiny layers teapot textured"}
 THREADS=${THREADS:-"1 2"}
-MODELS=${MODELS:-$ROOT/../shared/models}
-LPREF_SRC=${LPREF_SRC:-$ROOT/../shared/anchors/lpref}
+# shared/ sits next to the main checkout (../shared) or, from a worktree in wt/NAME, two up.
+SHARED=$ROOT/../shared
+[[ -d $SHARED || ! -d $ROOT/../../shared ]] || SHARED=$ROOT/../../shared
+MODELS=${MODELS:-$SHARED/models}
+LPREF_SRC=${LPREF_SRC:-$SHARED/anchors/lpref}
 BUILD_DIR=${BUILD_DIR:-$ROOT/build/bench-release}
 OUT=${OUT:-$ROOT/build/bench}
 
