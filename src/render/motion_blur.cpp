@@ -62,14 +62,4 @@ void MotionBlur::accumulate(const Image& frame, float weight) {
   }
 }
 
-const Image& MotionBlur::render(double t0, const FrameFunction& renderFrame) {
-  result_.clear(vec4{0.0f});
-  if (settings_.shutter == 0.0) {  // one instant: every sub-frame would be the same image
-    accumulate(renderFrame(t0), 1.0f);
-    return result_;
-  }
-  for (int i = 0; i < settings_.samples; ++i) accumulate(renderFrame(sampleTime(t0, i)), static_cast<float>(weights_[i]));
-  return result_;
-}
-
 }  // namespace softgpu

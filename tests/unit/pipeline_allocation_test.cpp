@@ -11,7 +11,9 @@
 
 #include "softgpu/command_buffer.hpp"
 #include "softgpu/device.hpp"
+#include "softgpu/render/deferred.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
+#include "softgpu/render/motion_blur.hpp"
 #include "softgpu/scene/builtin_models.hpp"
 
 namespace {
@@ -66,6 +68,38 @@ TEST(PipelineAllocation, SteadyStateFramesDoNotAllocate) {
             << "threads " << threads << ", mode " << shadingModeName(mode) << ", samples " << samples;
       }
     }
+  }
+}
+
+TEST(PipelineAllocation, LitRendererAndMotionBlurFramesDoNotAllocate) {
+  const Mesh mesh = makeUvSphere(16, 8);
+  std::vector<LitVertex> vertices;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) vertices.push_back({mesh.positions[i], mesh.normals[i], {}});
+  const Buffer vb = Buffer::fromVector(vertices), ib = Buffer::fromVector(mesh.indices);
+  const std::vector<LitDraw> draws = {{&vb, &ib, static_cast<std::uint32_t>(mesh.indices.size()), translate(vec3{0.0f, 0.0f, -3.0f}), {}}};
+  std::vector<PointLight> lights;
+  for (int i = 0; i < 8; ++i) lights.push_back({vec3{-1.0f + 0.3f * i, 0.5f, -2.0f}, vec3{1.0f}, 1.5f});
+  LitCamera camera;
+  camera.projection = perspective(1.0f, 1.6f, 0.5f, 20.0f, ClipDepthRange::ZeroToOne);
+  for (const RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    Device device(DeviceOptions{.threads = 2});
+    LitRenderSettings settings;
+    settings.width = 160;
+    settings.height = 100;
+    settings.path = path;
+    LitRenderer renderer(device, settings);
+    MotionBlur blur(160, 100, {5, 0.1});
+    const auto frame = [&] {
+      blur.render(0.0, [&](double t) -> const Image& {
+        camera.view = translate(vec3{float(t), 0.0f, 0.0f});
+        renderer.render(camera, draws, lights);
+        return renderer.color();
+      });
+    };
+    for (int i = 0; i < 3; ++i) frame();  // warm-up
+    const long before = gAllocations.load();
+    for (int i = 0; i < 3; ++i) frame();
+    EXPECT_EQ(gAllocations.load() - before, 0) << "path " << int(path);
   }
 }
 

@@ -12,7 +12,6 @@
 //   });
 #pragma once
 
-#include <functional>
 #include <span>
 #include <vector>
 
@@ -44,17 +43,25 @@ std::vector<double> simpsonWeights(int samples);
 /// steady state allocates nothing.
 class MotionBlur {
  public:
-  /// Renders the frame at time t; returns a single-sample color image of the blur's size
-  /// (RGBA32_FLOAT is read directly, other color formats are decoded texel by texel).
-  using FrameFunction = std::function<const Image&(double time)>;
-
   /// Throws ApiError for bad settings (validateMotionBlur) or sizes (Image's limits).
   MotionBlur(int width, int height, const MotionBlurSettings& settings);
 
   /// The weighted sum of renderFrame(sampleTime(t0, i)) * weights()[i] over the sub-frames,
-  /// as RGBA32_FLOAT (all four channels blurred). Throws ApiError when a returned image has
-  /// the wrong size, samples or a non-color format.
-  const Image& render(double t0, const FrameFunction& renderFrame);
+  /// as RGBA32_FLOAT (all four channels blurred). renderFrame(double time) renders the frame
+  /// at that time and returns a const Image& of the blur's size, single-sample, any color
+  /// format (RGBA32_FLOAT is read directly, others are decoded texel by texel). A template
+  /// rather than std::function, so a frame allocates nothing whatever the callable captures.
+  /// Throws ApiError when a returned image has the wrong size, samples or a non-color format.
+  template <class FrameFunction> const Image& render(double t0, FrameFunction&& renderFrame) {
+    result_.clear(vec4{0.0f});
+    if (settings_.shutter == 0.0) {  // one instant: every sub-frame would be the same image
+      accumulate(renderFrame(t0), 1.0f);
+      return result_;
+    }
+    for (int i = 0; i < settings_.samples; ++i)
+      accumulate(renderFrame(sampleTime(t0, i)), static_cast<float>(weights_[i]));
+    return result_;
+  }
 
   /// The time of sub-frame i: t0 + S * i / (samples - 1).
   double sampleTime(double t0, int i) const;
