@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+
+# The shared test meshes and glTF samples (not in the repository); tests that need them skip
+# when the folder is missing.
+set(SOFTGPU_SHARED_MODELS "/work/shared/models" CACHE PATH "Folder of the shared test models (gltf/, *.obj)")
 include(GoogleTest)
 
 # Unit and property tests of every stage, through the public API where possible.
@@ -42,7 +46,8 @@ if(ORACLE_TEST_SOURCES)
   add_executable(softgpu_oracle_tests ${ORACLE_TEST_SOURCES})
   target_link_libraries(softgpu_oracle_tests PRIVATE softgpu GTest::gtest_main ${OSMESA_LIBRARY} stb)
   target_include_directories(softgpu_oracle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(softgpu_oracle_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_definitions(softgpu_oracle_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             SOFTGPU_SHARED_MODELS="${SOFTGPU_SHARED_MODELS}")
   softgpu_apply_options(softgpu_oracle_tests)
   gtest_discover_tests(softgpu_oracle_tests DISCOVERY_TIMEOUT 60)
 endif()
@@ -54,7 +59,8 @@ if(CLI_TEST_SOURCES)
   # The library's image loader reads back the EXR and 16-bit PNG outputs.
   target_link_libraries(softgpu_cli_tests PRIVATE GTest::gtest_main stb softgpu)
   target_compile_definitions(softgpu_cli_tests PRIVATE SOFTGPU_CLI="$<TARGET_FILE:softgpu_cli>"
-                             SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                             SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             SOFTGPU_SHARED_MODELS="${SOFTGPU_SHARED_MODELS}")
   add_dependencies(softgpu_cli_tests softgpu_cli)
   gtest_discover_tests(softgpu_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 
 #include "atomic_file.hpp"
 #include "model_source.hpp"
+#include "scene_render_command.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/io/image_file.hpp"
 #include "softgpu/math/condition.hpp"
@@ -91,9 +93,10 @@ fs::path outputPath(const RenderOptions& o) {
   return o.model.empty() ? fs::path("teapot.png") : fs::path(o.model).filename().replace_extension(".png");
 }
 
-/// The camera that frames the mesh, with each part the command line gave replaced.
-Camera resolveCamera(const RenderOptions& o, const Mesh& mesh) {
-  Camera camera = frameBounds(computeBounds(mesh));
+}  // namespace
+
+Camera resolveCamera(const RenderOptions& o, const Bounds& bounds) {
+  Camera camera = frameBounds(bounds);
   if (o.eye) camera.eye = *o.eye;
   if (o.target) camera.target = *o.target;
   if (o.up) camera.up = *o.up;
@@ -121,6 +124,8 @@ Camera resolveCamera(const RenderOptions& o, const Mesh& mesh) {
                                            text(view));
   return camera;
 }
+
+namespace {
 
 /// Warns when the camera's view-projection matrix stretches some direction far more than
 /// another: float rounding of positions is then amplified by that ratio, so 1e5 leaves fewer
@@ -174,9 +179,9 @@ std::span<const std::byte> depthBytes(const std::vector<float>& depth) {
 
 CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
   const MeshRenderSettings defaults;
-  CLI::App& cmd = *app.add_subcommand("render", "Render a mesh to a PNG image");
+  CLI::App& cmd = *app.add_subcommand("render", "Render a mesh or a glTF scene to an image");
   cmd.add_option("model", o.model,
-                 "OBJ file, or a built-in model when no such file exists: " + builtinNameList() +
+                 "OBJ file, glTF scene (.gltf or .glb), or a built-in model when no such file exists: " + builtinNameList() +
                      " (default: the teapot)")
       ->type_name("MODEL");
   cmd.add_option("-o,--output", o.output,
@@ -279,10 +284,27 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
       "render N more frames after the first, which then only warms up (default 0)");
   cmd.add_flag("--stats", o.stats,
                "print one JSON line of frame times (of the repeated frames) and pipeline statistics to stdout");
+  addSceneOptions(cmd, o);
   return cmd;
 }
 
+bool isSceneModel(const std::string& model) {
+  std::string extension = fs::path(model).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".gltf" || extension == ".glb";
+}
+
 int runRender(const RenderOptions& o) {
+  if (isSceneModel(o.model)) return runSceneRender(o);
+  // The scene options mean nothing for a single mesh: say so rather than ignore them.
+  const auto sceneOnly = [](const char* option) {
+    throw CLI::ValidationError(option, "applies to glTF scenes (.gltf or .glb) only");
+  };
+  if (o.camera) sceneOnly("--camera");
+  if (o.time) sceneOnly("--time");
+  if (o.frames) sceneOnly("--frames");
+  if (o.depthMode) sceneOnly("--depth-mode");
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   const fs::path output = outputPath(o);
@@ -334,7 +356,7 @@ int runRender(const RenderOptions& o) {
     settings.height = o.size->height;
   }
   if (!settings.clipSpace) {
-    settings.camera = resolveCamera(o, mesh);
+    settings.camera = resolveCamera(o, computeBounds(mesh));
     warnIfIllConditioned(settings.camera, settings.width, settings.height);
   }
 

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "cli_parsing.hpp"
+#include "frame_sequence.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
+#include "softgpu/render/scene_renderer.hpp"
 #include "texture_source.hpp"
 
 namespace softgpu::cli {
@@ -32,6 +34,12 @@ struct RenderOptions {
   bool hiddenSurfaceRemoval = true;
   int repeat = 0;
   bool stats = false;
+  // glTF scenes only (scene_render_command.hpp):
+  std::optional<int> camera;            ///< --camera N: the N-th camera node of the walk
+  std::optional<float> time;            ///< --time T in seconds
+  std::optional<FrameRange> frames;     ///< --frames A-B
+  float fps = 24.0f;                    ///< --fps: frame f is at time f / fps
+  std::optional<DepthMode> depthMode;   ///< --depth-mode (default reverse)
 };
 
 /// Adds the `render` subcommand to `app`; parsing fills `options`, which must outlive `app`.
@@ -42,5 +50,11 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);
 /// near plane), and other exceptions (LoadError, std::runtime_error) for runtime failures;
 /// in every failing case no output file has been written.
 int runRender(const RenderOptions& options);
+
+/// The camera that frames `bounds` (frameBounds), with each part the command line gave
+/// replaced; throws CLI::ValidationError for planes or directions that cannot work.
+Camera resolveCamera(const RenderOptions& options, const Bounds& bounds);
+/// Whether MODEL names a glTF scene (.gltf or .glb, any case), rendered by runSceneRender.
+bool isSceneModel(const std::string& model);
 
 }  // namespace softgpu::cli

@@ -66,6 +66,22 @@ std::string formatStatsJson(const StatsReport& r) {
   field("fragments_shaded", std::to_string(s.fragmentsShaded));
   field("depth_test_passes", std::to_string(s.depthTestPasses));
   field("hiz_rejected_blocks", std::to_string(s.hiZRejectedBlocks));
+  if (r.frame >= 0) field("frame", std::to_string(r.frame));
+  if (const render::SceneStatistics* sc = r.scene) {
+    field("scene_nodes", std::to_string(sc->nodes));
+    field("scene_primitives", std::to_string(sc->primitives));
+    field("scene_draws", std::to_string(sc->draws));
+    field("scene_opaque_draws", std::to_string(sc->opaqueDraws));
+    field("scene_transparent_draws", std::to_string(sc->transparentDraws));
+    field("scene_culled", std::to_string(sc->culled));
+    field("scene_pipeline_changes", std::to_string(sc->pipelineChanges));
+    field("scene_material_changes", std::to_string(sc->materialChanges));
+    field("scene_state_changes", std::to_string(sc->stateChanges));
+    field("scene_state_changes_unsorted", std::to_string(sc->stateChangesUnsorted));
+    field("scene_triangles_drawn", std::to_string(sc->triangles));
+    field("scene_lights", std::to_string(sc->lights));
+    field("scene_cameras", std::to_string(sc->cameras));
+  }
   return json + "}";
 }
 

@@ -1,0 +1,425 @@
+// SceneRenderer: per-primitive buffers uploaded once, pipelines made per (shading mode,
+// pipeline key) on first use, and per frame flatten -> morph -> record -> submit
+// (include/softgpu/render/scene_renderer.hpp).
+#include "softgpu/render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "scene_pipeline.hpp"
+#include "softgpu/device.hpp"
+#include "softgpu/error.hpp"
+#include "softgpu/math/projection.hpp"
+
+namespace softgpu {
+
+namespace {
+constexpr std::array<std::pair<std::string_view, DepthMode>, 2> kDepthModeNames{{
+    {"reverse", DepthMode::Reverse},
+    {"standard", DepthMode::Standard},
+}};
+}  // namespace
+
+std::optional<DepthMode> parseDepthMode(std::string_view name) {
+  for (const auto& [n, mode] : kDepthModeNames)
+    if (n == name) return mode;
+  return std::nullopt;
+}
+
+std::string_view depthModeName(DepthMode mode) {
+  for (const auto& [n, m] : kDepthModeNames)
+    if (m == mode) return n;
+  return "unknown";
+}
+
+namespace render {
+
+namespace {
+
+using scene::AlphaMode;
+
+bool geometryMode(ShadingMode m) { return m == ShadingMode::Normal || m == ShadingMode::Id || m == ShadingMode::Depth; }
+
+std::unique_ptr<ScenePipeline> makeScenePipeline(ShadingMode mode, bool mask, Device& device, const PipelineState& state) {
+  switch (mode) {
+    case ShadingMode::Phong:
+    case ShadingMode::Flat: return makePhongPipeline(mask, device, state);
+    case ShadingMode::Gouraud: return makeGouraudPipeline(mask, device, state);
+    case ShadingMode::Unlit: return makeUnlitPipeline(mask, device, state);
+    case ShadingMode::Texture: return makeTexturePipeline(mask, device, state);
+    case ShadingMode::Normal: return makeNormalPipeline(device, state);
+    case ShadingMode::Id:
+    case ShadingMode::Depth: return makeIdPipeline(device, state);
+  }
+  throw ApiError("SceneRenderer: unknown shading mode");
+}
+
+/// KHR_texture_transform's T * R * S as a 3x3 matrix on (u, v, 1) (the extension's GLSL).
+mat3 textureTransformMatrix(const scene::TextureTransform& t) {
+  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+  const mat3 translation{{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {t.offset.x, t.offset.y, 1.0f}};
+  const mat3 rotation{{c, s, 0.0f}, {-s, c, 0.0f}, {0.0f, 0.0f, 1.0f}};
+  const mat3 scaling{{t.scale.x, 0.0f, 0.0f}, {0.0f, t.scale.y, 0.0f}, {0.0f, 0.0f, 1.0f}};
+  return translation * rotation * scaling;
+}
+
+void checkCount(std::size_t count, std::size_t vertices, const char* what, int mesh, std::size_t prim) {
+  if (count != 0 && count != vertices)
+    throw ApiError("SceneRenderer: mesh " + std::to_string(mesh) + " primitive " + std::to_string(prim) + " has " +
+                   std::to_string(count) + " " + what + " for " + std::to_string(vertices) + " vertices");
+}
+
+/// A primitive's vertices on the CPU (interleaved) and indices (generated 0..n-1 when the
+/// primitive has none, so every draw is indexed).
+void buildPrimitiveVertices(const scene::Primitive& p, int mesh, std::size_t prim, bool faceNormals,
+                            std::vector<SceneVertex>& vertices, std::vector<std::uint32_t>& indices) {
+  const std::size_t n = p.positions.size();
+  checkCount(p.normals.size(), n, "normals", mesh, prim);
+  checkCount(p.tangents.size(), n, "tangents", mesh, prim);
+  checkCount(p.texcoords[0].size(), n, "TEXCOORD_0 values", mesh, prim);
+  checkCount(p.texcoords[1].size(), n, "TEXCOORD_1 values", mesh, prim);
+  checkCount(p.colors.size(), n, "colors", mesh, prim);
+  checkCount(p.joints.size(), n, "joint sets", mesh, prim);
+  checkCount(p.weights.size(), n, "weight sets", mesh, prim);
+  for (const scene::MorphTarget& t : p.targets) {
+    checkCount(t.positions.size(), n, "morph position deltas", mesh, prim);
+    checkCount(t.normals.size(), n, "morph normal deltas", mesh, prim);
+    checkCount(t.tangents.size(), n, "morph tangent deltas", mesh, prim);
+  }
+  for (std::uint32_t i : p.indices)
+    if (i >= n)
+      throw ApiError("SceneRenderer: mesh " + std::to_string(mesh) + " primitive " + std::to_string(prim) + " index " +
+                     std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+  vertices.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    SceneVertex& v = vertices[i];
+    v.position = p.positions[i];
+    v.normal = p.normals.empty() ? vec3{0.0f, 0.0f, 1.0f} : p.normals[i];
+    if (!p.texcoords[0].empty()) v.uv0 = p.texcoords[0][i];
+    if (!p.texcoords[1].empty()) v.uv1 = p.texcoords[1][i];
+    if (!p.colors.empty()) v.color = p.colors[i];
+    if (!p.joints.empty()) {
+      const auto& j = p.joints[i];
+      v.joints = {float(j[0]), float(j[1]), float(j[2]), float(j[3])};
+    }
+    if (!p.weights.empty()) v.weights = p.weights[i];
+    if (!p.tangents.empty()) v.tangent = p.tangents[i];
+  }
+  if (p.indices.empty()) {
+    indices.resize(n);
+    for (std::size_t i = 0; i < n; ++i) indices[i] = static_cast<std::uint32_t>(i);
+  } else {
+    indices = p.indices;
+  }
+  if (!faceNormals || p.topology != Topology::TriangleList || !p.targets.empty()) return;
+  // Flat: three vertices per triangle with its face normal.
+  std::vector<SceneVertex> flat;
+  flat.reserve(indices.size() / 3 * 3);
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const SceneVertex &a = vertices[indices[t]], &b = vertices[indices[t + 1]], &c = vertices[indices[t + 2]];
+    vec3 normal = cross(b.position - a.position, c.position - a.position);
+    normal = length(normal) > 0.0f ? normalize(normal) : vec3{0.0f, 0.0f, 1.0f};
+    for (const SceneVertex* v : {&a, &b, &c}) {
+      flat.push_back(*v);
+      flat.back().normal = normal;
+    }
+  }
+  vertices = std::move(flat);
+  indices.resize(vertices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
+}
+
+struct PrimitiveBuffers {
+  Buffer vertices, indices;
+  std::uint32_t indexCount = 0;
+  std::vector<SceneVertex> rest;  ///< the unmorphed vertices, kept for morphed primitives only
+};
+
+/// What a draw needs that does not change per frame: its material's uniforms.
+struct MaterialUniforms {
+  vec4 baseColor{1.0f};
+  SampledTexture texture;
+  mat3 uvTransform;
+  int uvSet = 0;
+  float alphaCutoff = 0.5f;
+};
+
+/// The depth preview of the depth mode: covered pixels from 255 (nearest) down to 55
+/// (farthest covered depth), background 0, in either depth direction.
+void writeDepthPreview(const Image& depth, float clearDepth, bool nearIsLarge, Image& color) {
+  const std::vector<float> d = depth.readFloats();
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (float v : d)
+    if (v != clearDepth) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  for (int y = 0; y < depth.height(); ++y)
+    for (int x = 0; x < depth.width(); ++x) {
+      const float v = d[static_cast<std::size_t>(y) * depth.width() + x];
+      float g = 0.0f;
+      if (v != clearDepth) {
+        float t = hi > lo ? (v - lo) / (hi - lo) : 0.0f;  // 0 at the smallest depth
+        if (nearIsLarge) t = 1.0f - t;
+        g = (255.0f - 200.0f * t) / 255.0f;
+      }
+      encodeColor(color.format(), {g, g, g, 1.0f}, color.texel(x, y));
+    }
+}
+
+}  // namespace
+
+SceneViewCamera sceneViewCamera(const scene::Scene& scene, const FlatCamera& camera) {
+  if (camera.camera < 0 || camera.camera >= static_cast<int>(scene.cameras.size()))
+    throw ApiError("sceneViewCamera: camera index " + std::to_string(camera.camera) + " out of range");
+  return {inverse(camera.world), scene.cameras[static_cast<std::size_t>(camera.camera)]};
+}
+
+SceneViewCamera lookAtViewCamera(const Camera& c) {
+  SceneViewCamera v;
+  v.view = lookAt(c.eye, c.target, c.up);
+  v.lens.type = scene::SceneCamera::Type::Perspective;
+  v.lens.yfov = c.fovYDegrees * std::numbers::pi_v<float> / 180.0f;
+  v.lens.znear = c.zNear;
+  v.lens.zfar = c.zFar;
+  return v;
+}
+
+mat4 projectionMatrix(const scene::SceneCamera& lens, float imageAspect, DepthMode depthMode) {
+  const bool reverse = depthMode == DepthMode::Reverse;
+  if (lens.type == scene::SceneCamera::Type::Orthographic) {
+    // glTF's orthographic camera: half extents xmag, ymag; finite near and far.
+    const float n = lens.znear, f = lens.zfar > lens.znear ? lens.zfar : lens.znear + 1.0f;
+    return reverse ? orthographic(-lens.xmag, lens.xmag, -lens.ymag, lens.ymag, f, n)
+                   : orthographic(-lens.xmag, lens.xmag, -lens.ymag, lens.ymag, n, f);
+  }
+  const float aspect = lens.aspectRatio > 0.0f ? lens.aspectRatio : imageAspect;
+  if (lens.zfar <= 0.0f)
+    return reverse ? perspectiveReverseZInfinite(lens.yfov, aspect, lens.znear)
+                   : perspectiveInfinite(lens.yfov, aspect, lens.znear);
+  return reverse ? perspectiveReverseZ(lens.yfov, aspect, lens.znear, lens.zfar)
+                 : perspective(lens.yfov, aspect, lens.znear, lens.zfar);
+}
+
+Bounds sceneBounds(const scene::Scene& scene, std::span<const scene::Node> pose) {
+  FlatScene flat;
+  SceneFlattener(scene).flatten(FlattenView{mat4{}, mat4{}, false}, flat, pose);
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  Bounds b{vec3(kInf), vec3(-kInf)};
+  for (const auto* list : {&flat.opaque, &flat.transparent})
+    for (const DrawItem& d : *list) {
+      b.min = min(b.min, d.boundsMin);
+      b.max = max(b.max, d.boundsMax);
+    }
+  return b;
+}
+
+struct SceneRenderer::Impl {
+  Device& device;
+  const scene::Scene& scene;
+  SceneRenderSettings settings;
+  SceneFlattener flattener;
+  std::vector<std::vector<PrimitiveBuffers>> buffers;  ///< per mesh, per primitive
+  std::vector<MaterialUniforms> materials;             ///< per material, then the default one last
+  /// Vertex buffers of morphed draws, one per (node, primitive): instances differ.
+  std::map<std::pair<int, int>, Buffer> morphBuffers;
+  std::vector<SceneVertex> morphScratch;
+  std::map<PipelineKey, std::unique_ptr<ScenePipeline>> pipelines;  ///< of the one shading mode
+  FlatScene flat;
+  Image color, depth, multisampleColor, multisampleDepth;
+  CommandBuffer commands;
+  PipelineStatistics stats;
+  StageTimings timings;
+
+  Impl(Device& d, const scene::Scene& s, const SceneRenderSettings& st)
+      : device(d), scene(s), settings(st), flattener(s), color(Format::RGBA8_UNORM, st.width, st.height),
+        depth(depthFormat(), st.width, st.height) {
+    if (st.samples != 1 && st.samples != 2 && st.samples != 4 && st.samples != 8 && st.samples != 16)
+      throw ApiError("SceneRenderer: samples must be 1, 2, 4, 8 or 16, not " + std::to_string(st.samples));
+    if (st.samples > 1) {
+      multisampleColor = Image(Format::RGBA8_UNORM, st.width, st.height, st.samples);
+      multisampleDepth = Image(depthFormat(), st.width, st.height, st.samples);
+    }
+    upload();
+    for (const scene::PbrMaterial& m : s.materials) materials.push_back(materialUniforms(m));
+    materials.push_back(materialUniforms(scene::PbrMaterial{}));
+  }
+
+  Format depthFormat() const {
+    return settings.depthMode == DepthMode::Reverse ? Format::D32_FLOAT : Format::D24_UNORM_S8_UINT;
+  }
+  float clearDepth() const { return settings.depthMode == DepthMode::Reverse ? 0.0f : 1.0f; }
+
+  void upload() {
+    buffers.resize(scene.meshes.size());
+    std::vector<SceneVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+      const auto& prims = scene.meshes[m].primitives;
+      buffers[m].resize(prims.size());
+      for (std::size_t p = 0; p < prims.size(); ++p) {
+        buildPrimitiveVertices(prims[p], static_cast<int>(m), p, settings.shading == ShadingMode::Flat, vertices,
+                               indices);
+        PrimitiveBuffers& b = buffers[m][p];
+        b.vertices = Buffer::fromVector(vertices);
+        b.indices = Buffer::fromVector(indices);
+        b.indexCount = static_cast<std::uint32_t>(indices.size());
+        if (!prims[p].targets.empty()) b.rest = vertices;
+      }
+    }
+  }
+
+  MaterialUniforms materialUniforms(const scene::PbrMaterial& m) const {
+    MaterialUniforms u;
+    u.baseColor = m.baseColorFactor;
+    u.alphaCutoff = m.alphaCutoff;
+    const scene::TextureRef& ref = m.baseColorTexture;
+    if (ref.valid()) {
+      if (ref.texture >= static_cast<int>(scene.textures.size()))
+        throw ApiError("SceneRenderer: material " + m.name + " names texture " + std::to_string(ref.texture) +
+                       ", out of range");
+      const scene::SceneTexture& t = scene.textures[static_cast<std::size_t>(ref.texture)];
+      if (t.image) u.texture = SampledTexture(*t.image, Sampler(t.sampler));
+      u.uvSet = ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
+      u.uvTransform = textureTransformMatrix(ref.transform);
+    }
+    return u;
+  }
+
+  /// The pipeline of a key in the current shading mode, made on first use.
+  const ScenePipeline& pipelineFor(const PipelineKey& key) {
+    const bool geometry = geometryMode(settings.shading);
+    auto& slot = pipelines[key];
+    if (slot) return *slot;
+    PipelineState state;
+    state.vertexLayout.bindings = {{0, sizeof(SceneVertex), InputRate::Vertex}};
+    state.vertexLayout.attributes = {{0, 0, VertexFormat::Float3, offsetof(SceneVertex, position)},
+                                     {1, 0, VertexFormat::Float3, offsetof(SceneVertex, normal)},
+                                     {2, 0, VertexFormat::Float2, offsetof(SceneVertex, uv0)},
+                                     {3, 0, VertexFormat::Float2, offsetof(SceneVertex, uv1)},
+                                     {4, 0, VertexFormat::Float4, offsetof(SceneVertex, color)},
+                                     {5, 0, VertexFormat::Float4, offsetof(SceneVertex, joints)},
+                                     {6, 0, VertexFormat::Float4, offsetof(SceneVertex, weights)},
+                                     {7, 0, VertexFormat::Float4, offsetof(SceneVertex, tangent)}};
+    state.topology = key.topology;
+    // glTF: single-sided materials cull back faces; a mirroring world matrix flips winding.
+    state.cullMode = key.doubleSided ? CullMode::None : CullMode::Back;
+    state.frontFace = key.mirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise;
+    const bool blend = key.alphaMode == AlphaMode::Blend && !geometry;
+    // Blended draws test depth against the opaque ones but do not write it, so layers behind
+    // one another all show (they are sorted back to front).
+    state.depth = {true, !blend, settings.depthMode == DepthMode::Reverse ? CompareOp::Greater : CompareOp::Less};
+    if (blend) state.colorBlend.attachments[0] = ColorBlendAttachment::alpha();
+    state.multisample.rasterizationSamples = settings.samples;
+    const bool mask = key.alphaMode == AlphaMode::Mask && !geometry;
+    slot = makeScenePipeline(settings.shading, mask, device, state);
+    return *slot;
+  }
+
+  /// Blends the morph targets of a draw on the CPU into its own vertex buffer
+  /// (glTF 3.7.2.2: position = base + sum of weight * delta, likewise normals and tangents).
+  const Buffer& morphedVertices(const DrawItem& d) {
+    const scene::Primitive& prim = scene.meshes[static_cast<std::size_t>(d.mesh)].primitives[static_cast<std::size_t>(d.primitive)];
+    const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+    morphScratch = b.rest;
+    for (std::uint32_t t = 0; t < d.weightCount; ++t) {
+      const float w = flat.morphWeights[d.firstWeight + t];
+      if (w == 0.0f) continue;
+      const scene::MorphTarget& target = prim.targets[t];
+      for (std::size_t i = 0; i < target.positions.size(); ++i) morphScratch[i].position += target.positions[i] * w;
+      for (std::size_t i = 0; i < target.normals.size(); ++i) morphScratch[i].normal += target.normals[i] * w;
+      for (std::size_t i = 0; i < target.tangents.size(); ++i) {
+        const vec3 t3 = morphScratch[i].tangent.xyz() + target.tangents[i] * w;
+        morphScratch[i].tangent = {t3, morphScratch[i].tangent.w};
+      }
+    }
+    Buffer& out = morphBuffers[{d.node, d.primitive}];
+    if (out.size() != morphScratch.size() * sizeof(SceneVertex)) out = Buffer(morphScratch.size() * sizeof(SceneVertex));
+    out.write(0, std::as_bytes(std::span(morphScratch)));
+    return out;
+  }
+
+  void render(const SceneViewCamera& camera, std::span<const scene::Node> pose) {
+    const mat4 projection =
+        projectionMatrix(camera.lens, static_cast<float>(settings.width) / static_cast<float>(settings.height),
+                         settings.depthMode);
+    const mat4 viewProjection = projection * camera.view;
+    flattener.flatten({camera.view, viewProjection, settings.frustumCulling}, flat, pose);
+
+    const bool geometry = geometryMode(settings.shading);
+    ClearValues clear;
+    clear.color[0] = vec4{geometry ? vec3{0.0f} : settings.background, 1.0f};
+    clear.depth = clearDepth();
+    commands.reset();
+    const bool multisampled = settings.samples > 1;
+    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
+                                         : RenderTarget::of(&color, &depth),
+                            clear);
+    SceneUniforms u;
+    u.view = camera.view;
+    u.viewProjection = viewProjection;
+    u.lightDir = normalize(settings.lightDir);
+    const mat3 viewLinear = linearPart(camera.view);
+    const ScenePipeline* bound = nullptr;
+    const PipelineKey* boundKey = nullptr;
+    for (const auto* list : {&flat.opaque, &flat.transparent})
+      for (const DrawItem& d : *list) {
+        const ScenePipeline& pipeline = pipelineFor(d.key);
+        if (&pipeline != bound || !boundKey || *boundKey != d.key) {
+          pipeline.bind(commands);
+          bound = &pipeline;
+          boundKey = &d.key;
+        }
+        const MaterialUniforms& m = materials[d.material >= 0 ? static_cast<std::size_t>(d.material) : materials.size() - 1];
+        u.world = d.world;
+        u.normalToWorld = normalMatrix(d.world);
+        u.normalToView = viewLinear * u.normalToWorld;
+        u.joints = d.key.skinned && d.jointCount > 0 ? flat.jointMatrices.data() + d.firstJoint : nullptr;
+        u.jointCount = d.jointCount;
+        u.baseColor = m.baseColor;
+        u.baseColorTexture = m.texture;
+        u.uvTransform = m.uvTransform;
+        u.uvSet = m.uvSet;
+        u.alphaCutoff = m.alphaCutoff;
+        u.idBase = d.firstTriangleId;
+        pipeline.setUniforms(commands, u);
+        const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+        commands.bindVertexBuffer(0, d.key.morphed ? morphedVertices(d) : b.vertices);
+        commands.bindIndexBuffer(b.indices, IndexType::U32);
+        commands.drawIndexed(b.indexCount);
+      }
+    commands.endRendering();
+    if (multisampled) {
+      commands.resolveImage(multisampleColor, color, ResolveMode::Average);
+      commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
+    }
+    const Fence fence = device.queue().submit(commands);
+    fence.wait();
+    stats = {};
+    for (const PipelineStatistics& s : fence.drawStatistics()) stats += s;
+    timings = fence.stageTimings();
+    if (settings.shading == ShadingMode::Depth)
+      writeDepthPreview(depth, clearDepth(), settings.depthMode == DepthMode::Reverse, color);
+  }
+};
+
+SceneRenderer::SceneRenderer(Device& device, const scene::Scene& scene, const SceneRenderSettings& settings)
+    : impl_(std::make_unique<Impl>(device, scene, settings)) {}
+SceneRenderer::~SceneRenderer() = default;
+void SceneRenderer::renderFrame(const SceneViewCamera& camera, std::span<const scene::Node> pose) {
+  impl_->render(camera, pose);
+}
+const Image& SceneRenderer::color() const { return impl_->color; }
+const Image& SceneRenderer::depth() const { return impl_->depth; }
+const PipelineStatistics& SceneRenderer::statistics() const { return impl_->stats; }
+const StageTimings& SceneRenderer::stageTimings() const { return impl_->timings; }
+const FlatScene& SceneRenderer::flatScene() const { return impl_->flat; }
+const SceneStatistics& SceneRenderer::sceneStatistics() const { return impl_->flat.statistics; }
+
+}  // namespace render
+}  // namespace softgpu
