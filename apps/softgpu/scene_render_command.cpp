@@ -19,13 +19,8 @@
 #include "softgpu/io/image_file.hpp"
 #include "softgpu/render/scene_flattening.hpp"
 #include "softgpu/render/scene_renderer.hpp"
-// The loader and animation sampling come from the gltf branch; until it is merged this
-// builds without them (a scene file is then a clear runtime error).
-#if __has_include("softgpu/scene/gltf_loader.hpp")
 #include "softgpu/scene/animation.hpp"
 #include "softgpu/scene/gltf_loader.hpp"
-#define SOFTGPU_CLI_HAS_GLTF 1
-#endif
 #include "stats_json.hpp"
 
 namespace softgpu::cli {
@@ -77,12 +72,7 @@ std::vector<scene::Node> poseAt(const scene::Scene& s, float t) {
   if (s.animations.empty()) return s.nodes;
   scene::Scene pose;
   pose.nodes = s.nodes;
-  pose.meshes = {};  // applyAnimation writes only nodes
-#ifdef SOFTGPU_CLI_HAS_GLTF
   for (const scene::Animation& a : s.animations) scene::applyAnimation(pose, a, t);
-#else
-  (void)t;
-#endif
   return std::move(pose.nodes);
 }
 
@@ -203,12 +193,7 @@ int runSceneRender(const RenderOptions& o) {
     throw CLI::ValidationError("--depth-out", o.depthOut + " is also the image output");
 
   std::vector<std::string> warnings;
-#ifdef SOFTGPU_CLI_HAS_GLTF
   const scene::Scene s = scene::loadGltf(o.model, warnings);
-#else
-  const scene::Scene s;
-  throw std::runtime_error("cannot load " + o.model + ": this build has no glTF loader");
-#endif
   for (const std::string& w : warnings) std::cerr << "softgpu: warning: " << w << '\n';
 
   // The camera: a scene camera unless the command line frames the scene or it has none.

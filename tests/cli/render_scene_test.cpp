@@ -20,17 +20,8 @@ constexpr int kRuntimeError = 1;
 /// The shared glTF samples (SOFTGPU_SHARED_MODELS, a CMake cache path).
 fs::path sample(const std::string& name) { return fs::path(SOFTGPU_SHARED_MODELS) / "gltf" / name; }
 
-bool haveGltfLoader() {
-#if __has_include("softgpu/scene/gltf_loader.hpp")
-  return true;
-#else
-  return false;
-#endif
-}
-
 #define REQUIRE_SCENES()                                                                         \
   do {                                                                                           \
-    if (!haveGltfLoader()) GTEST_SKIP() << "this build has no glTF loader (branch gltf)";       \
     if (!fs::exists(sample("Box/Box.gltf"))) GTEST_SKIP() << "no shared models at " SOFTGPU_SHARED_MODELS; \
   } while (0)
 
