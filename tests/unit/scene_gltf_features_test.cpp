@@ -176,6 +176,28 @@ TEST(GltfFiles, GlbWithAnImageInABufferView) {
   EXPECT_EQ(s.meshes.at(0).primitives.at(0).positions.size(), 3u);
 }
 
+TEST(GltfFiles, GlbWithoutABinChunk) {
+  GltfBuilder b;
+  const Scene s = loadGltf(writeScratch("json_only.glb", b.glb("\"nodes\":[{\"name\":\"only\"}]")));
+  ASSERT_EQ(s.nodes.size(), 1u);
+  EXPECT_EQ(s.nodes[0].name, "only");
+}
+
+TEST(GltfFiles, UnsupportedAttributesAreWarnings) {
+  GltfBuilder b;
+  const int pos = b.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  const int uv = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+  std::vector<std::string> warnings;
+  const Scene s = loadGltf(writeScratch("attributes.gltf",
+                                        b.json("\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" +
+                                               std::to_string(pos) + ",\"TEXCOORD_2\":" + std::to_string(uv) +
+                                               ",\"_CUSTOM\":" + std::to_string(uv) + "}}]}]")),
+                           warnings);
+  ASSERT_EQ(warnings.size(), 1u);  // _CUSTOM is the application's own: silently ignored
+  EXPECT_NE(warnings[0].find("mesh 0 primitive 0 TEXCOORD_2 is not supported"), std::string::npos) << warnings[0];
+  EXPECT_EQ(s.meshes[0].primitives[0].normals.size(), 3u);  // flat
+}
+
 TEST(GltfFiles, ExternalBufferAndImageNextToTheFile) {
   GltfBuilder b;
   const std::string mesh = triangleMesh(b, 0);
