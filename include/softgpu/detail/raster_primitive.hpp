@@ -42,7 +42,10 @@ struct RasterPrimitive {
   // Triangles: edge functions E_i(s) = edgeA[i] * s.x + edgeB[i] * s.y + edgeC[i] at sample
   // positions s in 1/256 pixel (pixel (i, j) samples at (256 i + 128, 256 j + 128)), oriented
   // positive inside and with the top-left fill rule folded into edgeC: covered iff all >= 0.
-  std::int64_t edgeA[3]{}, edgeB[3]{}, edgeC[3]{};
+  // A and B are coordinate differences (< 2^24 within the guard band) and fit 32 bits, which
+  // keeps the record small; users widen them to 64 bits before multiplying.
+  std::int32_t edgeA[3]{}, edgeB[3]{};
+  std::int64_t edgeC[3]{};
 
   // Lines: window endpoints; one fragment per pixel column (x-major) or row (y-major).
   float lineX0 = 0.0f, lineY0 = 0.0f, lineX1 = 0.0f, lineY1 = 0.0f;

@@ -2,10 +2,12 @@
 #include "draw_frontend.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <new>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "clipping.hpp"
@@ -53,7 +55,82 @@ std::optional<std::uint32_t> restartIndexOf(const DrawInput& in) {
   return in.indices.type == IndexType::U16 ? 0xFFFFu : 0xFFFFFFFFu;
 }
 
-VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> restartIndex, FrameArena& arena) {
+/// Index positions (and dense-table entries) per task of the parallel index scan.
+constexpr std::uint32_t kIndicesPerTask = 1u << 16;
+
+/// Whether the distinct vertices of an index range are found by a dense table over it.
+bool denseIndexRange(std::uint64_t range, std::uint32_t count) {
+  return range <= std::max<std::uint64_t>(4ull * count, 1u << 16);
+}
+
+/// The post-transform cache of an indexed draw without primitive restart, in parallel: the
+/// indices are read and the used entries of a dense table over their range marked in tasks;
+/// the distinct vertices then take slots in increasing vertex order (each is shaded alone,
+/// so the order changes no result, and it is the same for any thread count). Returns false,
+/// having only filled vertexOf, when the range is too sparse for a table.
+bool collectVerticesInParallel(const DrawInput& in, FrameArena& arena, ThreadPool& pool, std::uint32_t* vertexOf,
+                               VertexSlots& s) {
+  const command::Draw& d = in.params;
+  const int tasks = static_cast<int>((d.count + kIndicesPerTask - 1) / kIndicesPerTask);
+  std::uint32_t* taskLo = arena.allocate<std::uint32_t>(tasks);
+  std::uint32_t* taskHi = arena.allocate<std::uint32_t>(tasks);
+  pool.parallelFor(tasks, [&](int task, int) {
+    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
+    std::uint32_t lo = UINT32_MAX, hi = 0;
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const std::uint32_t v = static_cast<std::uint32_t>(readIndex(in.indices, std::uint64_t(d.first) + i) + d.vertexOffset);
+      vertexOf[i] = v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    taskLo[task] = lo;
+    taskHi[task] = hi;
+  });
+  const std::uint32_t lo = *std::min_element(taskLo, taskLo + tasks), hi = *std::max_element(taskHi, taskHi + tasks);
+  const std::uint64_t range = std::uint64_t(hi) - lo + 1;
+  if (!denseIndexRange(range, d.count)) return false;
+  // table[v - lo]: first 1 for a used vertex, then its slot.
+  std::uint32_t* table = arena.allocate<std::uint32_t>(range);
+  const int rangeTasks = static_cast<int>((range + kIndicesPerTask - 1) / kIndicesPerTask);
+  const auto rangeBlock = [&](int task) {
+    const std::uint64_t begin = std::uint64_t(task) * kIndicesPerTask;
+    return std::pair{begin, std::min<std::uint64_t>(range, begin + kIndicesPerTask)};
+  };
+  pool.parallelFor(rangeTasks, [&](int task, int) {
+    const auto [begin, end] = rangeBlock(task);
+    std::fill(table + begin, table + end, 0u);
+  });
+  pool.parallelFor(tasks, [&](int task, int) {
+    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
+    // Tasks may mark the same vertex: atomic stores of the same value.
+    for (std::uint32_t i = begin; i < end; ++i) std::atomic_ref<std::uint32_t>(table[vertexOf[i] - lo]).store(1u, std::memory_order_relaxed);
+  });
+  std::uint32_t* firstSlot = arena.allocate<std::uint32_t>(rangeTasks + 1);
+  pool.parallelFor(rangeTasks, [&](int task, int) {
+    const auto [begin, end] = rangeBlock(task);
+    firstSlot[task + 1] = static_cast<std::uint32_t>(std::count(table + begin, table + end, 1u));
+  });
+  firstSlot[0] = 0;
+  for (int t = 0; t < rangeTasks; ++t) firstSlot[t + 1] += firstSlot[t];
+  pool.parallelFor(rangeTasks, [&](int task, int) {
+    const auto [begin, end] = rangeBlock(task);
+    std::uint32_t slot = firstSlot[task];
+    for (std::uint64_t k = begin; k < end; ++k) {
+      if (table[k] == 0u) continue;
+      s.unique[slot] = static_cast<std::uint32_t>(lo + k);
+      table[k] = slot++;
+    }
+  });
+  s.uniqueCount = firstSlot[rangeTasks];
+  pool.parallelFor(tasks, [&](int task, int) {
+    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
+    for (std::uint32_t i = begin; i < end; ++i) s.slotOf[i] = table[vertexOf[i] - lo];
+  });
+  return true;
+}
+
+VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> restartIndex, FrameArena& arena,
+                            ThreadPool& pool) {
   const command::Draw& d = in.params;
   VertexSlots s;
   s.slotOf = arena.allocate<std::uint32_t>(d.count);
@@ -64,6 +141,17 @@ VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> re
       s.slotOf[i] = i;
     }
     s.uniqueCount = d.count;
+    return s;
+  }
+  if (!restartIndex) {
+    std::uint32_t* vertexOf = arena.allocate<std::uint32_t>(d.count);
+    if (collectVerticesInParallel(in, arena, pool, vertexOf, s)) return s;
+    // Sparse indices: sort the distinct ones and find each by binary search.
+    std::copy(vertexOf, vertexOf + d.count, s.unique);
+    std::sort(s.unique, s.unique + d.count);
+    s.uniqueCount = static_cast<std::uint32_t>(std::unique(s.unique, s.unique + d.count) - s.unique);
+    for (std::uint32_t i = 0; i < d.count; ++i)
+      s.slotOf[i] = static_cast<std::uint32_t>(std::lower_bound(s.unique, s.unique + s.uniqueCount, vertexOf[i]) - s.unique);
     return s;
   }
   std::uint32_t* vertexOf = arena.allocate<std::uint32_t>(d.count);
@@ -89,7 +177,7 @@ VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> re
   }
   const auto position = [&](std::uint32_t k) { return usedPositions ? usedPositions[k] : k; };
   const std::uint64_t range = used ? std::uint64_t(hi) - lo + 1 : 0;
-  if (range <= std::max<std::uint64_t>(4ull * d.count, 1u << 16)) {
+  if (denseIndexRange(range, d.count)) {
     // Dense table over the index range: the post-transform cache of a typical mesh draw.
     std::uint32_t* slotOfVertex = arena.allocate<std::uint32_t>(range);
     std::fill(slotOfVertex, slotOfVertex + range, UINT32_MAX);
@@ -118,7 +206,16 @@ VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> re
 /// Shaded vertices per vertex-shading task, and primitives per frontend chunk: large enough
 /// to amortize a task, small enough to balance two to dozens of workers.
 constexpr std::uint32_t kVerticesPerTask = 2048;
-constexpr std::uint32_t kPrimitivesPerChunk = 2048;
+constexpr std::uint32_t kMinPrimitivesPerChunk = 2048;
+constexpr std::uint32_t kMaxPrimitivesPerChunk = 16384;
+
+/// Primitives per chunk of a draw: every chunk has a bin per tile that the backend walks,
+/// so draws of many primitives take bigger chunks (at least 8 per worker still balance the
+/// load). The chunking never changes the order in which a tile sees its primitives.
+std::uint32_t primitivesPerChunk(std::uint32_t primitives, int workers) {
+  const std::uint32_t balanced = primitives / (8u * static_cast<std::uint32_t>(std::max(workers, 1)));
+  return std::clamp(balanced, kMinPrimitivesPerChunk, kMaxPrimitivesPerChunk);
+}
 
 /// The viewports a draw's primitives select from, each with its scissor and clip planes.
 struct ViewportSet {
@@ -139,6 +236,43 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
   return set;
 }
 
+/// What a triangle needs of each of its vertices before clipping and setup, computed once per
+/// shaded vertex instead of once per triangle that uses it (a mesh vertex is in about six):
+/// the outcode against viewport 0's planes and the snapped window position.
+struct VertexPrep {
+  static constexpr std::uint32_t kNotFinite = 1u << 31;  ///< a position component is not finite
+  static constexpr std::uint32_t kNoWindow = 1u << 30;   ///< the window position needs 64 bits
+  std::uint32_t code = 0;  ///< outcode, with the flags above
+  std::int32_t x = 0, y = 0;
+  float z = 0.0f, invW = 0.0f;
+};
+static_assert(ClipPlanes::kCount < 30, "the outcode bits must leave room for VertexPrep's flags");
+
+/// The preparation of `count` shaded vertices (stride floats apart) for viewport 0.
+void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t count, const ViewportTransform& vp,
+                     const ClipPlanes& planes, VertexPrep* out) {
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const float* v = shaded + i * stride;
+    const vec4 p{v[0], v[1], v[2], v[3]};
+    VertexPrep& prep = out[i];
+    if (!finite(p)) {
+      prep.code = VertexPrep::kNotFinite;
+      continue;
+    }
+    prep.code = outcode(planes, p);
+    if (prep.code != 0) continue;  // clipped or culled: the window position is not used
+    const WindowVertex w = toWindow(p, vp);
+    if (w.x != static_cast<std::int32_t>(w.x) || w.y != static_cast<std::int32_t>(w.y)) {
+      prep.code = VertexPrep::kNoWindow;
+      continue;
+    }
+    prep.x = static_cast<std::int32_t>(w.x);
+    prep.y = static_cast<std::int32_t>(w.y);
+    prep.z = w.z;
+    prep.invW = w.invW;
+  }
+}
+
 /// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
@@ -149,6 +283,20 @@ class PrimitiveProcessor {
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
+  }
+
+  /// A triangle whose vertices were prepared (prepareVertices, viewport 0): the common case of
+  /// a triangle inside the guard band takes the precomputed outcodes and window positions.
+  void triangle(std::uint32_t id, const float* a, const float* b, const float* c, const VertexPrep& pa,
+                const VertexPrep& pb, const VertexPrep& pc) {
+    if ((pa.code | pb.code | pc.code) != 0 || state_.polygonMode != PolygonMode::Fill) return triangle(id, a, b, c);
+    const vec4 p[3] = {position(a), position(b), position(c)};
+    const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
+    RasterPrimitive* prim = beginPrimitive();
+    const SetupResult result = setupTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, w, a + 4, draw_,
+                                             viewports_.transform[0], state_.cullMode, state_.frontFace, id,
+                                             attributes_, *prim);
+    if (!finishPrimitive(result, prim)) ++stats_.primitivesCulled;
   }
 
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c) {
@@ -374,7 +522,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const PipelineState& state = *in.draw->state;
   FrameArena& mainArena = target.arena;
   const std::optional<std::uint32_t> restartIndex = restartIndexOf(in);
-  const VertexSlots slots = collectVertices(in, restartIndex, mainArena);
+  const VertexSlots slots = collectVertices(in, restartIndex, mainArena, target.pool);
   PrimitiveRun* runs = nullptr;
   const std::uint32_t runCount = findRuns(in, restartIndex, mainArena, runs);
   const ViewportSet* viewports = makeViewportSet(state, target.width, target.height, mainArena);
@@ -384,9 +532,14 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   stats.verticesIn += std::uint64_t(d.count) * d.instanceCount;
   stats.primitivesIn += std::uint64_t(primitives) * d.instanceCount;
   const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
-  const int chunks = static_cast<int>((primitives + kPrimitivesPerChunk - 1) / kPrimitivesPerChunk);
+  const std::uint32_t perChunk = primitivesPerChunk(primitives, target.pool.size());
+  const int chunks = static_cast<int>((primitives + perChunk - 1) / perChunk);
   PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunks, 1));
 
+  // Triangles of viewport 0 prepare their vertices once (with viewport indices written by the
+  // shader, each triangle's viewport is known only at assembly).
+  const bool prepares = verticesPerPrimitive(state.topology) == 3 && !in.draw->kernels->writesViewportIndex;
+  VertexPrep* prep = prepares ? mainArena.allocate<VertexPrep>(slots.uniqueCount) : nullptr;
   for (std::uint32_t instance = 0; instance < d.instanceCount; ++instance) {
     float* shaded = mainArena.allocate<float>(stride * slots.uniqueCount);
     target.pool.parallelFor(vertexTasks, [&](int task, int) {
@@ -394,6 +547,9 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
       const std::uint32_t count = std::min(kVerticesPerTask, slots.uniqueCount - first);
       in.draw->kernels->vertex(in.draw->shader, in.fetch, slots.unique + first, count, d.firstInstance + instance,
                                shaded + first * stride, stride);
+      if (prep)
+        prepareVertices(shaded + first * stride, stride, count, viewports->transform[0], viewports->planes[0],
+                        prep + first);
     });
     stats.vertexShaderInvocations += slots.uniqueCount;
 
@@ -402,14 +558,22 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
     target.pool.parallelFor(chunks, [&](int chunk, int) {
       PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
       const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
-      const std::uint32_t begin = chunk * kPrimitivesPerChunk;
-      const std::uint32_t end = std::min(primitives, begin + kPrimitivesPerChunk);
+      const std::uint32_t begin = chunk * perChunk;
+      const std::uint32_t end = std::min(primitives, begin + perChunk);
       visitRuns(state.topology, runs, runCount, begin, end,
                 [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
                   switch (verticesPerPrimitive(state.topology)) {
                     case 1: processor.point(id, vertex(i0)); break;
                     case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-                    default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
+                    default:
+                      if (prep) {
+                        const std::uint32_t s0 = slots.slotOf[i0], s1 = slots.slotOf[i1], s2 = slots.slotOf[i2];
+                        processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
+                                           prep[s0], prep[s1], prep[s2]);
+                      } else {
+                        processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
+                      }
+                      break;
                   }
                 });
     });

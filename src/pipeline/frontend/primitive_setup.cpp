@@ -58,14 +58,6 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
   return t;
 }
 
-namespace {
-
-struct WindowVertex {
-  std::int64_t x, y;  ///< snapped, 1/256 pixel
-  float z;            ///< window depth
-  float invW;
-};
-
 WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
   const float invW = 1.0f / clip.w;
   const float xw = clip.x * invW * vp.scaleX + vp.offsetX;
@@ -74,6 +66,8 @@ WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
   return {std::lrint(xw * kSubpixelScale), std::lrint(yw * kSubpixelScale), clip.z * invW * vp.depthScale + vp.depthOffset,
           invW};
 }
+
+namespace {
 
 /// Pixels i whose sample 256 i + 128 lies in [lo, hi] (1/256 units), as [first, last]; with
 /// `anySample`, the pixels whose area [256 i, 256 i + 255] meets [lo, hi] (multisampling:
@@ -113,8 +107,8 @@ bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const 
     // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top edge is
     // horizontal with the interior below (A == 0, B > 0). Others exclude samples on them.
     const bool topLeft = A > 0 || (A == 0 && B > 0);
-    out.edgeA[i] = A;
-    out.edgeB[i] = B;
+    out.edgeA[i] = static_cast<std::int32_t>(A);
+    out.edgeB[i] = static_cast<std::int32_t>(B);
     out.edgeC[i] = topLeft ? C : C - 1;
   }
 
@@ -122,7 +116,22 @@ bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const 
   sampleRange(std::min({w[0].x, w[1].x, w[2].x}), std::max({w[0].x, w[1].x, w[2].x}), x0, x1, anySample);
   sampleRange(std::min({w[0].y, w[1].y, w[2].y}), std::max({w[0].y, w[1].y, w[2].y}), y0, y1, anySample);
   setBounds(out, x0, x1, y0, y1, vp);
-  return out.minX <= out.maxX && out.minY <= out.maxY;
+  if (out.minX > out.maxX || out.minY > out.maxY) return false;
+  // Bounds of at most 2x2 sample points (single-sample): test them here, exactly as the
+  // rasterizer would, and cull a triangle that covers none, so that it costs neither binning
+  // nor a visit in the backend (meshes seen from afar have many such slivers).
+  if (!anySample && out.maxX - out.minX < 2 && out.maxY - out.minY < 2) {
+    for (std::int32_t y = out.minY; y <= out.maxY; ++y)
+      for (std::int32_t x = out.minX; x <= out.maxX; ++x) {
+        const std::int64_t sx = std::int64_t{x} * kSubpixelScale + kSubpixelScale / 2;
+        const std::int64_t sy = std::int64_t{y} * kSubpixelScale + kSubpixelScale / 2;
+        bool covered = true;
+        for (int e = 0; e < 3; ++e) covered &= std::int64_t{out.edgeA[e]} * sx + std::int64_t{out.edgeB[e]} * sy + out.edgeC[e] >= 0;
+        if (covered) return true;
+      }
+    return false;
+  }
+  return true;
 }
 
 /// Interpolation planes of a line from window endpoints w0 to w1 (not coincident): the
@@ -171,6 +180,12 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, co
                           const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
                           float* attributeStorage, RasterPrimitive& out) {
   const WindowVertex w[3] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp), toWindow(v[2].position, vp)};
+  return setupTriangle(v, w, flatSource, draw, vp, cull, frontFace, primitiveId, attributeStorage, out);
+}
+
+SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3], const float* flatSource,
+                          const DrawContext& draw, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
+                          std::uint32_t primitiveId, float* attributeStorage, RasterPrimitive& out) {
   const std::int64_t area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
   if (area == 0) return SetupResult::Culled;  // zero area after snapping: no fragments
   // In the y-down window a positive area is clockwise as seen on screen.

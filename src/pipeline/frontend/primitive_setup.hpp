@@ -38,6 +38,21 @@ struct SetupVertex {
 
 enum class SetupResult { Rasterize, Culled };
 
+/// A vertex in window space: position snapped to 1/256 pixel, depth and 1/w.
+struct WindowVertex {
+  std::int64_t x, y;  ///< snapped, 1/256 pixel
+  float z;            ///< window depth
+  float invW;
+};
+
+/// Perspective divide, viewport transform and snapping of a clip position.
+WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp);
+
+/// setupTriangle with the vertices' window positions already computed (by toWindow).
+SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3], const float* flatSource,
+                          const DrawContext& draw, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
+                          std::uint32_t primitiveId, float* attributeStorage, RasterPrimitive& out);
+
 /// `flatSource` holds the provoking vertex's varyings (used for Flat components).
 SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
                           const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,

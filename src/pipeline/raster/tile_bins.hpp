@@ -31,17 +31,51 @@ class TileBins {
   /// Pixel rectangle of a tile, clipped to the target.
   Rect tileRect(int tile) const;
 
-  /// Calls visit(primitive) for the tile's primitives in submission order.
+  /// Calls visit(primitive) for the tile's primitives in submission order. The records were
+  /// written by the frontend long before and are out of cache; a cursor a few primitives
+  /// ahead prefetches them (and the attributes stored after them), hiding the memory latency
+  /// that otherwise dominates a bin of small triangles.
   template <class Visit> void forEachPrimitive(int tile, Visit&& visit) const {
+    BinCursor ahead{chunks_, chunksUsed_, tile};
+    for (int k = 0; k < kPrefetchDistance; ++k) prefetch(ahead.next());
     for (int c = 0; c < chunksUsed_; ++c)
-      for (const RasterPrimitive* p : chunks_[c][tile]) visit(*p);
+      for (const RasterPrimitive* p : chunks_[c][tile]) {
+        prefetch(ahead.next());
+        visit(*p);
+      }
   }
 
  private:
+  using Bin = std::vector<const RasterPrimitive*>;
+  static constexpr int kPrefetchDistance = 4;
+  /// Bytes prefetched per primitive: the record and the start of its attribute array.
+  static constexpr int kPrefetchBytes = static_cast<int>(sizeof(RasterPrimitive)) + 64;
+
+  /// Walks a tile's bins across chunks, in submission order.
+  struct BinCursor {
+    const std::vector<std::vector<Bin>>& chunks;
+    int chunksUsed, tile, chunk = 0;
+    std::size_t index = 0;
+    const RasterPrimitive* next() {
+      while (chunk < chunksUsed) {
+        const Bin& bin = chunks[chunk][tile];
+        if (index < bin.size()) return bin[index++];
+        ++chunk;
+        index = 0;
+      }
+      return nullptr;
+    }
+  };
+  static void prefetch(const RasterPrimitive* p) {
+    if (p == nullptr) return;
+    const char* bytes = reinterpret_cast<const char*>(p);
+    for (int offset = 0; offset < kPrefetchBytes; offset += 64) __builtin_prefetch(bytes + offset);
+  }
+
   int width_ = 0, height_ = 0, tileSize_ = 64, tileShift_ = 6;
   int tilesX_ = 0, tilesY_ = 0;
   int chunksUsed_ = 0;
-  std::vector<std::vector<std::vector<const RasterPrimitive*>>> chunks_;  // [chunk][tile]
+  std::vector<std::vector<Bin>> chunks_;  // [chunk][tile]
   std::vector<std::unique_ptr<FrameArena>> arenas_;                      // [chunk]
 };
 

@@ -15,6 +15,32 @@ namespace {
 constexpr std::int64_t kSampleStep = 256;  // one pixel in 1/256 units
 constexpr std::int64_t kSampleOffset = 128;
 
+/// Triangles whose whole bounds span at most this many pixels per axis take the small path.
+constexpr std::int32_t kSmallTriangleSpan = 4;
+
+/// A small triangle: its few pixels tested one by one (the same integer edge values as the
+/// block path), grouped into the at most 2x2 blocks they fall in and emitted in the block
+/// path's order with the same masks. Hi-Z is never asked: it applies only to triangles of at
+/// least 64 pixels of bounds (HierarchicalDepth::appliesTo), and these have at most 16.
+void rasterizeSmallTriangle(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY, std::int32_t maxX,
+                            std::int32_t maxY, QuadEmitter& emitter) {
+  const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
+  BlockMask masks[2][2] = {};
+  const std::int64_t a[3] = {t.edgeA[0], t.edgeA[1], t.edgeA[2]}, b[3] = {t.edgeB[0], t.edgeB[1], t.edgeB[2]};
+  for (std::int32_t y = minY; y <= maxY; ++y) {
+    const std::int64_t sy = y * kSampleStep + kSampleOffset;
+    for (std::int32_t x = minX; x <= maxX; ++x) {
+      const std::int64_t sx = x * kSampleStep + kSampleOffset;
+      const bool covered = a[0] * sx + b[0] * sy + t.edgeC[0] >= 0 && a[1] * sx + b[1] * sy + t.edgeC[1] >= 0 &&
+                           a[2] * sx + b[2] * sy + t.edgeC[2] >= 0;
+      masks[(y - by0) >> 3][(x - bx0) >> 3] |= BlockMask(covered) << ((y & (kBlockSize - 1)) * kBlockSize + (x & (kBlockSize - 1)));
+    }
+  }
+  for (int row = 0; row < 2; ++row)
+    for (int column = 0; column < 2; ++column)
+      if (masks[row][column]) emitter.emitBlock(bx0 + column * kBlockSize, by0 + row * kBlockSize, masks[row][column]);
+}
+
 }  // namespace
 
 void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
@@ -22,6 +48,9 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
   const std::int32_t minX = std::max(t.minX, tile.x), maxX = std::min(t.maxX, tile.x + tile.width - 1);
   const std::int32_t minY = std::max(t.minY, tile.y), maxY = std::min(t.maxY, tile.y + tile.height - 1);
   if (minX > maxX || minY > maxY) return;
+  static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
+  if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)
+    return rasterizeSmallTriangle(t, minX, minY, maxX, maxY, emitter);
   const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
   const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
   const std::int64_t span = kBlockSize - 1;
