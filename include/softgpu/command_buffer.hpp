@@ -15,6 +15,7 @@
 #include "softgpu/error.hpp"
 #include "softgpu/image.hpp"
 #include "softgpu/pipeline.hpp"
+#include "softgpu/texture.hpp"
 
 namespace softgpu {
 
@@ -90,6 +91,12 @@ struct ResolveImage {
   Image* destination;
   ResolveMode mode;
 };
+struct CopyImageToTexture {
+  const Image* source;
+  Texture* destination;
+  int level;
+  int layer;
+};
 }  // namespace command
 
 /// The parameters of one indirect draw, laid out as VkDrawIndirectCommand (16 bytes).
@@ -119,7 +126,7 @@ void validateIndirectRange(const command::DrawIndirect& draw, std::size_t buffer
 using Command = std::variant<command::BeginRendering, command::EndRendering, command::BindPipeline,
                              command::SetUniforms, command::BindVertexBuffer, command::BindIndexBuffer,
                              command::Draw, command::DrawIndirect, command::SetStencilReference,
-                             command::ResolveImage>;
+                             command::ResolveImage, command::CopyImageToTexture>;
 
 class CommandBuffer {
  public:
@@ -159,6 +166,12 @@ class CommandBuffer {
   /// color averages (sRGB in linear space) or takes sample 0, depth takes any ResolveMode.
   /// Recorded outside beginRendering/endRendering; runs after the commands before it.
   void resolveImage(const Image& source, Image& destination, ResolveMode mode = ResolveMode::Average);
+  /// Copies a rendered 1-sample image into one level and layer of a texture (Vulkan
+  /// vkCmdCopyImage into a sampled image), e.g. a depth attachment into a shadow map or a cube
+  /// face. The format must be the texture's and the size the level's; 3D textures are refused.
+  /// Recorded outside beginRendering/endRendering; runs after the commands before it, so the
+  /// draws after it sample the copied texels.
+  void copyImageToTexture(const Image& source, Texture& destination, int level = 0, int layer = 0);
   /// Forgets every command, keeping the memory for the next recording.
   void reset();
 

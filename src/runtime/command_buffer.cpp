@@ -79,6 +79,28 @@ void CommandBuffer::resolveImage(const Image& source, Image& destination, Resolv
   commands_.push_back(command::ResolveImage{&source, &destination, mode});
 }
 
+void CommandBuffer::copyImageToTexture(const Image& source, Texture& destination, int level, int layer) {
+  const auto fail = [](const std::string& what) { throw ApiError("copyImageToTexture: " + what); };
+  if (inRendering_) fail("called inside beginRendering/endRendering");
+  if (source.samples() != 1)
+    fail("the source has " + std::to_string(source.samples()) + " samples (resolve it first)");
+  if (level < 0 || level >= destination.levels())
+    fail("level " + std::to_string(level) + " is outside the texture's " + std::to_string(destination.levels()) +
+         " levels");
+  if (layer < 0 || layer >= destination.layers())
+    fail("layer " + std::to_string(layer) + " is outside the texture's " + std::to_string(destination.layers()) +
+         " layers");
+  if (destination.type() == TextureType::Tex3D) fail("3D textures are not a copy destination");
+  if (source.format() != destination.format())
+    fail("the source format " + std::string(formatName(source.format())) + " differs from the texture's " +
+         std::string(formatName(destination.format())));
+  if (source.width() != destination.width(level) || source.height() != destination.height(level))
+    fail("the source is " + std::to_string(source.width()) + "x" + std::to_string(source.height()) + ", level " +
+         std::to_string(level) + " is " + std::to_string(destination.width(level)) + "x" +
+         std::to_string(destination.height(level)));
+  commands_.push_back(command::CopyImageToTexture{&source, &destination, level, layer});
+}
+
 std::uint32_t CommandBuffer::draw(std::uint32_t vertexCount, std::uint32_t instanceCount, std::uint32_t firstVertex,
                                   std::uint32_t firstInstance) {
   requireDrawable("draw");

@@ -125,6 +125,8 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       const Clock::time_point start = Clock::now();
       resolveImage(*resolve, pool_);
       timings.backendMs += millisecondsSince(start);
+    } else if (const auto* copy = std::get_if<command::CopyImageToTexture>(&c)) {
+      copy->destination->upload(copy->level, copy->layer, *copy->source);
     } else if (const auto* bind = std::get_if<command::BindPipeline>(&c)) {
       pipeline = bind->pipeline;
       uniforms = pipeline->initialShader();
