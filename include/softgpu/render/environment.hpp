@@ -101,8 +101,9 @@ struct EnvironmentOptions {
   int specularLevels = 5;
   /// GGX importance samples per texel of levels 1.. (Hammersley points), in [1, 65536].
   int specularSamples = 64;
-  /// BRDF table size (lutSize^2 entries) and samples per entry (the estimate is good to about
-  /// 1e-3 for n.v >= 0.3 with 1024; towards grazing views the error grows, ~1e-2 at n.v 0.14).
+  /// BRDF table size (lutSize^2 entries) and samples per entry (with 1024 the entries are
+  /// within 5e-3 of the integral for n.v >= 0.3; towards grazing views the error grows, about
+  /// 1e-2 at n.v = 0.14).
   int lutSize = 32;
   int lutSamples = 1024;
   /// Worker threads for the prefiltering; 0 = std::thread::hardware_concurrency(). The result
@@ -122,8 +123,8 @@ class Environment {
   /// An equirectangular image in memory (any float or UNORM color format, linear RGB).
   static Environment fromEquirectangular(const Image& image, const EnvironmentOptions& options = {});
   /// The built-in procedural sky: a blue gradient from a pale horizon to the zenith, a warm
-  /// sun near (0.45, 0.6, 0.65) with a soft glow, and a darker ground below the horizon. About
-  /// as bright as a white surface should look (E / pi of an upward normal is about 1).
+  /// sun near (0.45, 0.6, 0.65) with a soft glow, and a darker ground below the horizon. A white
+  /// surface facing up gets E / pi of about (0.65, 0.8, 1.15).
   static Environment defaultSky(const EnvironmentOptions& options = {});
   /// The same radiance from every direction (the white furnace test).
   static Environment uniform(const vec3& radiance, const EnvironmentOptions& options = {});
