@@ -9,7 +9,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/fuzz"
 seconds=${SOFTGPU_FUZZ_SECONDS:-60}
-targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl})
+targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf})
 
 # clang and its libFuzzer runtime, only for this script (the main build uses g++).
 "$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev libtinygltf-dev cmake
