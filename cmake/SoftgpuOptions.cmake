@@ -11,6 +11,9 @@ function(softgpu_apply_options target)
     target_compile_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE} -fno-omit-frame-pointer)
     # SOFTGPU_NO_FLATTEN: see include/softgpu/detail/kernel_inlining.hpp (compile time).
     target_compile_definitions(${target} PUBLIC _GLIBCXX_ASSERTIONS SOFTGPU_NO_FLATTEN)
+    # -O1 (after the build type's -O2, so it wins): instrumented kernels compile in about 55%
+    # of the time (a scene pipeline file: 364 s against 645 s on the loaded CI-like machine).
+    target_compile_options(${target} PUBLIC -O1)
     target_link_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE})
   endif()
 endfunction()
