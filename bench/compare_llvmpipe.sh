@@ -10,7 +10,10 @@
 #   R=1 N=3 bench/compare_llvmpipe.sh         # smoke test
 #   SCENES="bunny layers" THREADS=2 bench/compare_llvmpipe.sh
 #
-# Environment: R, N, SCENES (bunny ogre tiny layers teapot textured), THREADS ("1 2"), MODELS (the
+# The helmet scene (DamagedHelmet glTF, pbr shading with the built-in sky, 1920x1080) runs with
+# softgpu alone (lpref has no PBR shader) and gets its own table with the per-stage breakdown.
+#
+# Environment: R, N, SCENES (bunny ogre tiny layers teapot textured helmet), THREADS ("1 2"), MODELS (the
 # shared models), LPREF_SRC, BUILD_DIR (softgpu's Release build, default build/bench-release),
 # OUT (default build/bench). Prints a Markdown table on stdout; progress goes to stderr, every
 # run's JSON line (its --stats / lpref line plus tool, scene, round, max_rss_kib) to
@@ -20,7 +23,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 R=${R:-5}
 N=${N:-20}
-SCENES=${SCENES:-"bunny ogre tiny layers teapot textured"}
+SCENES=${SCENES:-"bunny ogre tiny layers teapot textured helmet"}
 THREADS=${THREADS:-"1 2"}
 # shared/ sits next to the main checkout (../shared) or, from a worktree in wt/NAME, two up.
 SHARED=$ROOT/../shared
@@ -40,7 +43,7 @@ note() { echo "compare_llvmpipe.sh: $*" >&2; }
 [[ $N =~ ^[1-9][0-9]*$ ]] || die "N (timed frames per run) must be a positive integer, got '$N'"
 for t in $THREADS; do [[ $t =~ ^[1-9][0-9]*$ ]] || die "THREADS must list positive integers, got '$THREADS'"; done
 for s in $SCENES; do
-  case $s in bunny | ogre | tiny | layers | teapot | textured) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured)" ;; esac
+  case $s in bunny | ogre | tiny | layers | teapot | textured | helmet) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured helmet)" ;; esac
 done
 [[ -d $LPREF_SRC ]] || die "lpref sources not found at $LPREF_SRC (set LPREF_SRC)"
 command -v python3 >/dev/null || die "python3 is needed (scene generation and the table)"
@@ -91,7 +94,7 @@ fi
 # scene NAME -> OBJ, SIZE (WxH), SHADING, CLIP (1: clip-space positions, no camera), TEXTURE
 # (the texture mode's image: sampled trilinear with repeat by both, mips from each one's generator)
 scene() {
-  TEXTURE=""
+  TEXTURE="" SOFTGPU_ONLY=0
   case $1 in
     bunny) OBJ=$MODELS/stanford-bunny.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;
     ogre) OBJ=$MODELS/ogre.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;  # the largest mesh (124,008 triangles)
@@ -99,6 +102,8 @@ scene() {
     layers) OBJ=$OUT/scenes/layers.obj SIZE=3840x2160 SHADING=phong CLIP=1 ;;
     teapot) OBJ=$OUT/scenes/teapot.obj SIZE=1280x720 SHADING=phong CLIP=0 ;;
     textured) OBJ=$MODELS/spot.obj SIZE=1920x1080 SHADING=texture CLIP=0 TEXTURE=$MODELS/spot_texture.png ;;
+    # glTF, framed by softgpu itself (no lpref camera: lpref reads OBJ only)
+    helmet) OBJ=$MODELS/gltf/DamagedHelmet/DamagedHelmet.gltf SIZE=1920x1080 SHADING=pbr CLIP=0 SOFTGPU_ONLY=1 ;;
   esac
   [[ -z $TEXTURE || -f $TEXTURE ]] || die "scene $1: texture $TEXTURE not found"
   [[ -f $OBJ ]] || die "scene $1: $OBJ not found (set MODELS for the shared models)"
@@ -108,7 +113,7 @@ scene() {
 declare -A CAMERA
 for s in $SCENES; do
   scene "$s"
-  if ((CLIP == 0)); then
+  if ((CLIP == 0 && SOFTGPU_ONLY == 0)); then
     CAMERA[$s]=$("$LPREF" camera --obj "$OBJ" 2>/dev/null |
       python3 -c 'import json, sys; print(json.load(sys.stdin)["args"])') || die "lpref camera --obj $OBJ failed"
   fi
@@ -125,7 +130,11 @@ run_one() {
   if [[ $tool == softgpu ]]; then
     cmd=("$SOFTGPU" render "$OBJ" --size "$SIZE" --shading "$SHADING" --depth-test on --repeat "$N" --stats
       --threads "$threads" -o "$OUT/img/softgpu-$name.png")
-    if ((CLIP)); then cmd+=(--clip-space); else read -r -a cam <<<"${CAMERA[$name]}" && cmd+=("${cam[@]}"); fi
+    if ((CLIP)); then
+      cmd+=(--clip-space)
+    elif ((SOFTGPU_ONLY == 0)); then
+      read -r -a cam <<<"${CAMERA[$name]}" && cmd+=("${cam[@]}")
+    fi
   else
     cmd=("$LPREF" mesh --obj "$OBJ" --width "$w" --height "$h" --shading "$SHADING" --depth-test on --frames "$N"
       --threads "$threads" --out "$OUT/img/llvmpipe-$name.png")
@@ -141,7 +150,7 @@ run_one() {
   json=$(grep '^{' "$base.out" | tail -n 1) || true
   [[ -n $json && -n $rss ]] || die "$tool on scene $name printed no JSON line or no RSS (see $base.out, $base.time)"
   local camera=""
-  ((CLIP)) || camera=",\"camera_args\":\"${CAMERA[$name]}\""
+  ((CLIP || SOFTGPU_ONLY)) || camera=",\"camera_args\":\"${CAMERA[$name]}\""
   echo "{\"tool\":\"$tool\",\"scene\":\"$name\",\"round\":$round,\"threads_requested\":$threads,\"max_rss_kib\":$rss$camera,${json#\{}" >>"$RESULTS"
   local median
   median=$(grep -o '"median_ms":[0-9.]*' <<<"$json" | cut -d: -f2)
@@ -160,7 +169,8 @@ for round in $(seq "$R"); do
   for s in $SCENES; do
     for t in $THREADS; do
       run_one softgpu "$s" "$round" "$t"
-      run_one llvmpipe "$s" "$round" "$t"
+      scene "$s"
+      ((SOFTGPU_ONLY)) || run_one llvmpipe "$s" "$round" "$t"
     done
   done
 done
@@ -189,7 +199,7 @@ def rss(tool, scene, t):
     return max(r["max_rss_kib"] for r in runs(tool, scene, t)) / 1024
 
 cpu = subprocess.run(["sh", "-c", "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True, text=True).stdout.strip()
-first = {tool: next(r for r in rows if r["tool"] == tool) for tool in ("softgpu", "llvmpipe")}
+first = {tool: next((r for r in rows if r["tool"] == tool), {}) for tool in ("softgpu", "llvmpipe")}
 print(f"softgpu {revision} vs llvmpipe ({first['llvmpipe'].get('renderer', '?')}, {first['llvmpipe'].get('gl_version', '?')}); "
       f"CPU {cpu}, {first['llvmpipe'].get('cpus', '?')} CPUs; {rounds} rounds x {frames} timed frames per run "
       f"(after 1 warm-up), each run a separate process, the tools alternating. "
@@ -211,6 +221,24 @@ for s in scenes:
               f"| {spread('softgpu', s, t)} | {spread('llvmpipe', s, t)} "
               f"| {rss('softgpu', s, t):.0f} / {rss('llvmpipe', s, t):.0f} |")
 
+alone = [s for s in scenes if not any(r["tool"] == "llvmpipe" and r["scene"] == s for r in rows)]
+if alone:
+    print()
+    print("softgpu alone (no equivalent lpref shader), with the per-stage breakdown (medians):")
+    print()
+    print("| scene | size | shading | triangles | threads | softgpu ms | frontend ms | backend ms | fragments shaded "
+          "| draws | runs (min–max) | peak RSS (MiB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in alone:
+        for t in threads:
+            if not runs("softgpu", s, t):
+                continue
+            a = runs("softgpu", s, t)[0]
+            print(f"| {s} | {a['width']}x{a['height']} | {a['shading']} | {a['triangles']:,} | {t} "
+                  f"| {med('softgpu', s, t):.1f} | {med('softgpu', s, t, 'frontend_ms'):.1f} "
+                  f"| {med('softgpu', s, t, 'backend_ms'):.1f} | {a['fragments_shaded']:,} | {a.get('scene_draws', '?')} "
+                  f"| {spread('softgpu', s, t)} | {rss('softgpu', s, t):.0f} |")
+
 if 1 in threads and 2 in threads:
     print()
     print("1 -> 2 threads: speedup T1/T2, and the serial fraction s that Amdahl's law "
@@ -220,6 +248,8 @@ if 1 in threads and 2 in threads:
     print("|---|---|---|---|---|")
     clamp = lambda x: min(1.0, max(0.0, x))
     for s in scenes:
+        if s in alone:
+            continue
         cells = []
         for tool in ("softgpu", "llvmpipe"):
             t1, t2 = med(tool, s, 1), med(tool, s, 2)

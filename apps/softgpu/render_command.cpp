@@ -214,11 +214,21 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& o) {
           "F", "far plane distance, > near (default 10 r)"),
   };
 
-  addParsedOption(
-      cmd, "--shading", o.settings.shading,
-      [](std::string_view value) { return parseChoice(value, shadingChoices()); }, joined(choiceNames(shadingChoices()), "|"),
-      "shading mode (default " + std::string(shadingModeName(defaults.shading)) +
-          "); id writes triangle index + 1 as 24-bit RGB, depth a gray preview");
+  // pbr is a scene mode (SceneRenderSettings::pbr), the others are MeshRenderer's ShadingMode.
+  const auto parseShading = [](std::string_view value) {
+    return value == "pbr" ? std::optional<ShadingMode>() : std::optional(parseChoice(value, shadingChoices()));
+  };
+  cmd.add_option_function<std::string>(
+         "--shading",
+         [&o, parseShading](const std::string& value) {
+           const std::optional<ShadingMode> mode = parseShading(value);
+           o.pbrShading = !mode;
+           if (mode) o.settings.shading = *mode;
+         },
+         "shading mode (default pbr for glTF scenes, " + std::string(shadingModeName(defaults.shading)) +
+             " for OBJ models); pbr is glTF only; id writes triangle index + 1 as 24-bit RGB, depth a gray preview")
+      ->check(validatorFor([parseShading](std::string_view value) { parseShading(value); }))
+      ->type_name("pbr|" + joined(choiceNames(shadingChoices()), "|"));
   addParsedOption(
       cmd, "--cull", o.settings.cull,
       [](std::string_view value) { return parseChoice<CullMode>(value, kCullChoices); }, joined(choiceNames<CullMode>(kCullChoices), "|"),
@@ -305,6 +315,10 @@ int runRender(const RenderOptions& o) {
   if (o.time) sceneOnly("--time");
   if (o.frames) sceneOnly("--frames");
   if (o.depthMode) sceneOnly("--depth-mode");
+  if (o.pbrShading.value_or(false)) throw CLI::ValidationError("--shading", "pbr applies to glTF scenes (.gltf or .glb) only");
+  if (!o.environment.empty()) sceneOnly("--env");
+  if (o.exposure) sceneOnly("--exposure");
+  if (o.toneMap) sceneOnly("--tone-map");
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   const fs::path output = outputPath(o);

@@ -40,6 +40,11 @@ struct RenderOptions {
   std::optional<FrameRange> frames;     ///< --frames A-B
   float fps = 24.0f;                    ///< --fps: frame f is at time f / fps
   std::optional<DepthMode> depthMode;   ///< --depth-mode (default reverse)
+  /// --shading pbr (true) or another mode (false); unset: pbr for glTF scenes, phong for OBJ.
+  std::optional<bool> pbrShading;
+  std::string environment;              ///< --env FILE: empty = the built-in sky
+  std::optional<float> exposure;        ///< --exposure E (default 1)
+  std::optional<render::ToneMapOperator> toneMap;  ///< --tone-map (default neutral)
 };
 
 /// Adds the `render` subcommand to `app`; parsing fills `options`, which must outlive `app`.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -17,6 +18,7 @@
 #include "atomic_file.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/io/image_file.hpp"
+#include "softgpu/render/environment.hpp"
 #include "softgpu/render/scene_flattening.hpp"
 #include "softgpu/render/scene_renderer.hpp"
 #include "softgpu/scene/animation.hpp"
@@ -34,6 +36,29 @@ constexpr float kMaxFps = 10'000.0f;
 
 constexpr std::array<Choice<DepthMode>, 2> kDepthModeChoices{
     {{"reverse", DepthMode::Reverse}, {"standard", DepthMode::Standard}}};
+constexpr std::array<Choice<render::ToneMapOperator>, 3> kToneMapChoices{{{"aces", render::ToneMapOperator::AcesHill},
+                                                                          {"neutral", render::ToneMapOperator::KhronosPbrNeutral},
+                                                                          {"none", render::ToneMapOperator::None}}};
+constexpr float kMaxExposure = 1e6f;
+
+/// The environment of --env (empty: the built-in sky), prefiltered once per process: building
+/// one takes about a second, and every frame and renderer of the run shares it.
+const render::Environment& sharedEnvironment(const std::string& path) {
+  static std::map<std::string, render::Environment> cache;
+  auto it = cache.find(path);
+  if (it != cache.end()) return it->second;
+  if (!path.empty() && !fs::is_regular_file(path))
+    throw CLI::ValidationError("--env", path + ": no such file (expected an equirectangular .hdr or .exr image)");
+  render::Environment environment = [&] {
+    if (path.empty()) return render::Environment::defaultSky();
+    try {
+      return render::Environment::fromFile(path);
+    } catch (const std::exception& e) {
+      throw CLI::ValidationError("--env", e.what());
+    }
+  }();
+  return cache.emplace(path, std::move(environment)).first->second;
+}
 
 template <class Out, class Parse>
 void addParsed(CLI::App& cmd, const std::string& name, Out& out, Parse parse, const std::string& typeName,
@@ -153,6 +178,18 @@ void addSceneOptions(CLI::App& cmd, RenderOptions& o) {
       [](std::string_view v) { return parseChoice<DepthMode>(v, kDepthModeChoices); }, "reverse|standard",
       "glTF scenes: reverse = reverse-Z, 32-bit float depth, compare greater (default); standard = 24-bit depth, "
       "compare less");
+  cmd.add_option("--env", o.environment,
+                 "glTF scenes, pbr shading: image-based light from an equirectangular .hdr or .exr image (default: "
+                 "the built-in sky)")
+      ->type_name("FILE");
+  addParsed(
+      cmd, "--exposure", o.exposure, [](std::string_view v) { return parseFloatAboveUpTo(v, 0.0f, kMaxExposure); },
+      "E", "glTF scenes, pbr shading: linear exposure multiplier before tone mapping, > 0 (default 1)");
+  addParsed(
+      cmd, "--tone-map", o.toneMap,
+      [](std::string_view v) { return parseChoice<render::ToneMapOperator>(v, kToneMapChoices); }, "aces|neutral|none",
+      "glTF scenes, pbr shading: tone curve (default neutral = Khronos PBR Neutral; aces = Hill's ACES fit; none = "
+      "clamp)");
 }
 
 int runSceneRender(const RenderOptions& o) {
@@ -163,6 +200,13 @@ int runSceneRender(const RenderOptions& o) {
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   if (o.fps != 24.0f && !o.frames) throw CLI::ValidationError("--fps", "needs --frames");
+  const bool pbr = o.pbrShading.value_or(true);
+  if (!pbr) {
+    const auto pbrOnly = [](const char* option) { throw CLI::ValidationError(option, "needs --shading pbr"); };
+    if (!o.environment.empty()) pbrOnly("--env");
+    if (o.exposure) pbrOnly("--exposure");
+    if (o.toneMap) pbrOnly("--tone-map");
+  }
   const FrameRange range = o.frames.value_or(FrameRange{0, 0});
   const bool sequence = o.frames.has_value();
   if (!o.depthOut.empty() && range.count() > 1)
@@ -220,6 +264,12 @@ int runSceneRender(const RenderOptions& o) {
   settings.samples = o.settings.samples;
   settings.background = o.settings.background;
   settings.lightDir = o.settings.lightDir;
+  settings.pbr.enabled = pbr;
+  if (pbr) {
+    settings.pbr.environment = &sharedEnvironment(o.environment);
+    settings.pbr.exposure = o.exposure.value_or(1.0f);
+    settings.pbr.toneMap = o.toneMap.value_or(render::ToneMapOperator::KhronosPbrNeutral);
+  }
   if (o.size) {
     settings.width = o.size->width;
     settings.height = o.size->height;
@@ -273,7 +323,7 @@ int runSceneRender(const RenderOptions& o) {
                                     .height = settings.height,
                                     .triangles = triangles,
                                     .threads = device.threadCount(),
-                                    .shading = shadingModeName(settings.shading),
+                                    .shading = pbr ? std::string_view("pbr") : shadingModeName(settings.shading),
                                     .statistics = renderer.statistics(),
                                     .scene = &renderer.sceneStatistics(),
                                     .frame = sequence ? frame : -1})

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "scene_pbr_pipeline.hpp"
 #include "scene_pipeline.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
@@ -57,15 +58,6 @@ std::unique_ptr<ScenePipeline> makeScenePipeline(ShadingMode mode, bool mask, De
     case ShadingMode::Depth: return makeIdPipeline(device, state);
   }
   throw ApiError("SceneRenderer: unknown shading mode");
-}
-
-/// KHR_texture_transform's T * R * S as a 3x3 matrix on (u, v, 1) (the extension's GLSL).
-mat3 textureTransformMatrix(const scene::TextureTransform& t) {
-  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
-  const mat3 translation{{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {t.offset.x, t.offset.y, 1.0f}};
-  const mat3 rotation{{c, s, 0.0f}, {-s, c, 0.0f}, {0.0f, 0.0f, 1.0f}};
-  const mat3 scaling{{t.scale.x, 0.0f, 0.0f}, {0.0f, t.scale.y, 0.0f}, {0.0f, 0.0f, 1.0f}};
-  return translation * rotation * scaling;
 }
 
 void checkCount(std::size_t count, std::size_t vertices, const char* what, int mesh, std::size_t prim) {
@@ -230,6 +222,9 @@ struct SceneRenderer::Impl {
   std::map<std::pair<int, int>, Buffer> morphBuffers;
   std::vector<SceneVertex> morphScratch;
   std::map<PipelineKey, std::unique_ptr<ScenePipeline>> pipelines;  ///< of the one shading mode
+  /// The PBR mode's pipelines and per-material uniforms (the default material last).
+  std::map<PipelineKey, std::unique_ptr<ScenePbrPipeline>> pbrPipelines;
+  std::vector<PbrMaterialUniforms> pbrMaterials;
   FlatScene flat;
   Image color, depth, multisampleColor, multisampleDepth;
   CommandBuffer commands;
@@ -245,9 +240,23 @@ struct SceneRenderer::Impl {
       multisampleColor = Image(Format::RGBA8_UNORM, st.width, st.height, st.samples);
       multisampleDepth = Image(depthFormat(), st.width, st.height, st.samples);
     }
+    const ScenePbrSettings& pbr = st.pbr;
+    if (pbr.enabled) {
+      if (!(std::isfinite(pbr.exposure) && pbr.exposure > 0.0f))
+        throw ApiError("SceneRenderer: pbr.exposure must be finite and > 0, not " + std::to_string(pbr.exposure));
+      if (!(std::isfinite(pbr.environmentIntensity) && pbr.environmentIntensity >= 0.0f))
+        throw ApiError("SceneRenderer: pbr.environmentIntensity must be finite and >= 0, not " +
+                       std::to_string(pbr.environmentIntensity));
+      if (static_cast<unsigned>(pbr.toneMap) > static_cast<unsigned>(ToneMapOperator::KhronosPbrNeutral))
+        throw ApiError("SceneRenderer: pbr.toneMap is not a ToneMapOperator");
+    }
     upload();
     for (const scene::PbrMaterial& m : s.materials) materials.push_back(materialUniforms(m));
     materials.push_back(materialUniforms(scene::PbrMaterial{}));
+    if (pbr.enabled) {
+      for (const scene::PbrMaterial& m : s.materials) pbrMaterials.push_back(PbrMaterialUniforms::fromScene(m, s));
+      pbrMaterials.push_back(PbrMaterialUniforms::fromScene(scene::PbrMaterial{}, s));
+    }
   }
 
   Format depthFormat() const {
@@ -263,7 +272,8 @@ struct SceneRenderer::Impl {
       const auto& prims = scene.meshes[m].primitives;
       buffers[m].resize(prims.size());
       for (std::size_t p = 0; p < prims.size(); ++p) {
-        buildPrimitiveVertices(prims[p], static_cast<int>(m), p, settings.shading == ShadingMode::Flat, vertices,
+        buildPrimitiveVertices(prims[p], static_cast<int>(m), p,
+                               !settings.pbr.enabled && settings.shading == ShadingMode::Flat, vertices,
                                indices);
         PrimitiveBuffers& b = buffers[m][p];
         b.vertices = Buffer::fromVector(vertices);
@@ -291,11 +301,27 @@ struct SceneRenderer::Impl {
     return u;
   }
 
+  bool geometry() const { return !settings.pbr.enabled && geometryMode(settings.shading); }
+
   /// The pipeline of a key in the current shading mode, made on first use.
   const ScenePipeline& pipelineFor(const PipelineKey& key) {
-    const bool geometry = geometryMode(settings.shading);
     auto& slot = pipelines[key];
     if (slot) return *slot;
+    const bool mask = key.alphaMode == AlphaMode::Mask && !geometry();
+    slot = makeScenePipeline(settings.shading, mask, device, pipelineState(key));
+    return *slot;
+  }
+
+  const ScenePbrPipeline& pbrPipelineFor(const PipelineKey& key) {
+    auto& slot = pbrPipelines[key];
+    if (slot) return *slot;
+    slot = key.alphaMode == AlphaMode::Mask ? makePbrMaskedPipeline(device, pipelineState(key))
+                                            : makePbrPipeline(device, pipelineState(key));
+    return *slot;
+  }
+
+  PipelineState pipelineState(const PipelineKey& key) const {
+    const bool geometry = this->geometry();
     PipelineState state;
     state.vertexLayout.bindings = {{0, sizeof(SceneVertex), InputRate::Vertex}};
     state.vertexLayout.attributes = {{0, 0, VertexFormat::Float3, offsetof(SceneVertex, position)},
@@ -316,9 +342,48 @@ struct SceneRenderer::Impl {
     state.depth = {true, !blend, settings.depthMode == DepthMode::Reverse ? CompareOp::Greater : CompareOp::Less};
     if (blend) state.colorBlend.attachments[0] = ColorBlendAttachment::alpha();
     state.multisample.rasterizationSamples = settings.samples;
-    const bool mask = key.alphaMode == AlphaMode::Mask && !geometry;
-    slot = makeScenePipeline(settings.shading, mask, device, state);
-    return *slot;
+    return state;
+  }
+
+  /// The uniforms every PBR draw of a frame shares: lights (the first kMaxLights of the
+  /// walk), environment, tone mapping, camera.
+  ScenePbrUniforms pbrFrameUniforms(const SceneViewCamera& camera, const mat4& viewProjection) const {
+    const ScenePbrSettings& p = settings.pbr;
+    ScenePbrUniforms u;
+    u.viewProjection = viewProjection;
+    u.cameraPosition = (inverse(camera.view) * vec4(0.0f, 0.0f, 0.0f, 1.0f)).xyz();
+    for (const FlatLight& l : flat.lights)
+      if (l.light >= 0 && l.light < static_cast<int>(scene.lights.size()))
+        u.lights.add(PunctualLight::fromScene(scene.lights[static_cast<std::size_t>(l.light)], l.world));
+    if (p.environment) u.ibl = p.environment->lighting(p.environmentIntensity);
+    u.toneMapping.op = p.toneMap;
+    u.toneMapping.exposure = p.exposure;
+    u.toneMapping.encodeSrgb = true;  // color() is UNORM holding display values
+    return u;
+  }
+
+  void recordPbrDraws(const SceneViewCamera& camera, const mat4& viewProjection) {
+    ScenePbrUniforms u = pbrFrameUniforms(camera, viewProjection);
+    const ScenePbrPipeline* bound = nullptr;
+    for (const auto* list : {&flat.opaque, &flat.transparent})
+      for (const DrawItem& d : *list) {
+        const ScenePbrPipeline& pipeline = pbrPipelineFor(d.key);
+        if (&pipeline != bound) {
+          pipeline.bind(commands);
+          bound = &pipeline;
+        }
+        u.material =
+            pbrMaterials[d.material >= 0 ? static_cast<std::size_t>(d.material) : pbrMaterials.size() - 1];
+        u.world = d.world;
+        u.normalToWorld = normalMatrix(d.world);
+        u.joints = d.key.skinned && d.jointCount > 0 ? flat.jointMatrices.data() + d.firstJoint : nullptr;
+        u.jointCount = d.jointCount;
+        pipeline.setUniforms(commands, u);
+        const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+        commands.bindVertexBuffer(0, d.key.morphed ? morphedVertices(d) : b.vertices);
+        commands.bindIndexBuffer(b.indices, IndexType::U32);
+        commands.drawIndexed(b.indexCount);
+      }
   }
 
   /// Blends the morph targets of a draw on the CPU into its own vertex buffer
@@ -344,22 +409,7 @@ struct SceneRenderer::Impl {
     return out;
   }
 
-  void render(const SceneViewCamera& camera, std::span<const scene::Node> pose) {
-    const mat4 projection =
-        projectionMatrix(camera.lens, static_cast<float>(settings.width) / static_cast<float>(settings.height),
-                         settings.depthMode);
-    const mat4 viewProjection = projection * camera.view;
-    flattener.flatten({camera.view, viewProjection, settings.frustumCulling}, flat, pose);
-
-    const bool geometry = geometryMode(settings.shading);
-    ClearValues clear;
-    clear.color[0] = vec4{geometry ? vec3{0.0f} : settings.background, 1.0f};
-    clear.depth = clearDepth();
-    commands.reset();
-    const bool multisampled = settings.samples > 1;
-    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
-                                         : RenderTarget::of(&color, &depth),
-                            clear);
+  void recordDraws(const SceneViewCamera& camera, const mat4& viewProjection) {
     SceneUniforms u;
     u.view = camera.view;
     u.viewProjection = viewProjection;
@@ -393,6 +443,26 @@ struct SceneRenderer::Impl {
         commands.bindIndexBuffer(b.indices, IndexType::U32);
         commands.drawIndexed(b.indexCount);
       }
+  }
+
+  void render(const SceneViewCamera& camera, std::span<const scene::Node> pose) {
+    const mat4 projection =
+        projectionMatrix(camera.lens, static_cast<float>(settings.width) / static_cast<float>(settings.height),
+                         settings.depthMode);
+    const mat4 viewProjection = projection * camera.view;
+    flattener.flatten({camera.view, viewProjection, settings.frustumCulling}, flat, pose);
+
+    const bool geometry = this->geometry();
+    ClearValues clear;
+    clear.color[0] = vec4{geometry ? vec3{0.0f} : settings.background, 1.0f};
+    clear.depth = clearDepth();
+    commands.reset();
+    const bool multisampled = settings.samples > 1;
+    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
+                                         : RenderTarget::of(&color, &depth),
+                            clear);
+    if (settings.pbr.enabled) recordPbrDraws(camera, viewProjection);
+    else recordDraws(camera, viewProjection);
     commands.endRendering();
     if (multisampled) {
       commands.resolveImage(multisampleColor, color, ResolveMode::Average);
@@ -403,7 +473,7 @@ struct SceneRenderer::Impl {
     stats = {};
     for (const PipelineStatistics& s : fence.drawStatistics()) stats += s;
     timings = fence.stageTimings();
-    if (settings.shading == ShadingMode::Depth)
+    if (!settings.pbr.enabled && settings.shading == ShadingMode::Depth)
       writeDepthPreview(depth, clearDepth(), settings.depthMode == DepthMode::Reverse, color);
   }
 };

@@ -11,8 +11,10 @@
 #include <string_view>
 
 #include "softgpu/image.hpp"
+#include "softgpu/render/environment.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
 #include "softgpu/render/scene_flattening.hpp"
+#include "softgpu/render/tone_mapping.hpp"
 #include "softgpu/scene/scene.hpp"
 #include "softgpu/statistics.hpp"
 
@@ -51,6 +53,22 @@ mat4 projectionMatrix(const scene::SceneCamera& lens, float imageAspect, DepthMo
 /// when the scene draws nothing.
 Bounds sceneBounds(const scene::Scene& scene, std::span<const scene::Node> pose = {});
 
+/// The glTF metallic-roughness shading (the PBR mode; docs/scene_rendering.md): every map of
+/// the material (base color x vertex color, metallic-roughness, normal with tangents,
+/// occlusion, emissive x KHR_materials_emissive_strength), KHR_texture_transform and uv sets,
+/// alpha modes and double-sided materials, lit by the scene's KHR_lights_punctual lights (the
+/// first PunctualLightList::kMaxLights of the walk) plus image-based light, then tone mapped
+/// and sRGB encoded in the shader (color() stays RGBA8 UNORM, holding display values).
+struct ScenePbrSettings {
+  bool enabled = false;  ///< true: every draw shades with PBR and SceneRenderSettings::shading is ignored
+  /// The image-based light (Environment::defaultSky(), Environment::fromFile(...)); it must
+  /// outlive the renderer and may be shared by many. Null: no image-based light.
+  const Environment* environment = nullptr;
+  float environmentIntensity = 1.0f;  ///< finite, >= 0
+  ToneMapOperator toneMap = ToneMapOperator::KhronosPbrNeutral;
+  float exposure = 1.0f;  ///< linear multiplier before the tone curve: finite, > 0
+};
+
 struct SceneRenderSettings {
   int width = 1280;
   int height = 720;
@@ -66,6 +84,7 @@ struct SceneRenderSettings {
   vec3 background{0.0f};              ///< clear color; id and depth modes clear to 0
   vec3 lightDir{0.3f, 0.4f, 1.0f};    ///< view-space direction towards the light
   bool frustumCulling = true;
+  ScenePbrSettings pbr;  ///< pbr.enabled selects the PBR mode
 };
 
 /// Holds the GPU-side copy of a scene (vertex and index buffers per primitive, uploaded once)

@@ -1,0 +1,110 @@
+// SceneRenderer's PBR mode: the glTF metallic-roughness BRDF of render/pbr.hpp on the scene's
+// vertex layout (SceneVertex), so it keeps what the other scene modes do in the vertex stage
+// (skinning with up to four joints; morph targets arrive blended on the CPU) and adds what
+// PbrShader's PbrVertex lacks: vertex colors multiplying the base color. The surface, lights,
+// image-based lighting and tone mapping are the PBR module's own functions.
+#pragma once
+
+#include <cstdint>
+
+#include "scene_shaders.hpp"
+#include "softgpu/render/environment.hpp"
+#include "softgpu/render/pbr.hpp"
+#include "softgpu/render/pbr_shader.hpp"
+#include "softgpu/render/tone_mapping.hpp"
+
+namespace softgpu::render {
+
+/// Everything one PBR scene draw reads.
+struct ScenePbrUniforms {
+  mat4 world;           ///< object -> world
+  mat4 viewProjection;  ///< world -> clip
+  mat3 normalToWorld;   ///< normalMatrix(world)
+  vec3 cameraPosition{0.0f};
+  const mat4* joints = nullptr;  ///< FlatScene::jointMatrices of a skinned draw, else null
+  std::uint32_t jointCount = 0;
+  PbrMaterialUniforms material;
+  PunctualLightList lights;
+  ImageBasedLighting ibl;  ///< unbound: no image-based light
+  ToneMapping toneMapping;
+};
+
+/// The skin matrix of a vertex (glTF 3.7.3.3: the weighted sum of its joint matrices);
+/// identity when the draw is not skinned.
+inline mat4 sceneSkinMatrix(const ScenePbrUniforms& u, const VertexInput& in) {
+  if (!u.joints) return mat4{};
+  const vec4 j = in.attribute(5), w = in.attribute(6);
+  const float jf[4] = {j.x, j.y, j.z, j.w}, wf[4] = {w.x, w.y, w.z, w.w};
+  mat4 skin{vec4{0.0f}, vec4{0.0f}, vec4{0.0f}, vec4{0.0f}};
+  for (int k = 0; k < 4; ++k) {
+    if (wf[k] == 0.0f) continue;
+    const std::uint32_t index = static_cast<std::uint32_t>(jf[k]);
+    const mat4& m = u.joints[index < u.jointCount ? index : 0u];  // bad indices read joint 0
+    for (int c = 0; c < 4; ++c) skin.col[c] = skin.col[c] + m.col[c] * wf[k];
+  }
+  return skin;
+}
+
+template <bool Mask> struct ScenePbrShader {
+  static constexpr bool mayDiscard = Mask;
+  template <class F> struct Varyings {
+    vec3T<F> worldPosition;
+    vec3T<F> normal;
+    vec4T<F> tangent;
+    vec2T<F> uv0;
+    vec2T<F> uv1;
+    vec4T<F> color;
+  };
+  ScenePbrUniforms u;
+
+  Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
+    const mat4 skin = sceneSkinMatrix(u, in);
+    const vec4 world = u.world * (skin * vec4(in.attribute3(0), 1.0f));
+    clip = u.viewProjection * world;
+    const mat3 skinLinear = linearPart(skin);  // exact for rigid joints, as the other modes
+    const vec4 t = in.attribute(7);
+    return {world.xyz(),
+            u.normalToWorld * (skinLinear * in.attribute3(1)),
+            vec4(linearPart(u.world) * (skinLinear * t.xyz()), t.w),
+            in.attribute2(2),
+            in.attribute2(3),
+            in.attribute(4)};
+  }
+
+  template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
+    const Varyings<F>& v = in.varyings;
+    const PbrMaterialUniforms& m = u.material;
+    const vec4T<F> base = m.baseColor.sample(v.uv0, v.uv1) * vec4T<F>(m.baseColorFactor) * v.color;
+    const vec4T<F> mr = m.metallicRoughness.sample(v.uv0, v.uv1);
+    PbrSurface<F> s;
+    s.baseColor = base.xyz();
+    s.metallic = saturate(mr.z * F(m.metallicFactor));
+    s.roughness = saturate(mr.y * F(m.roughnessFactor));
+    s.occlusion = m.occlusion.texture.valid()
+                      ? occlusionFromTexel(m.occlusion.sample(v.uv0, v.uv1).x, m.occlusionStrength)
+                      : F(1.0f);
+    s.emissive = m.emissiveMap.sample(v.uv0, v.uv1).xyz() * vec3T<F>(m.emissive);
+    // Back faces (double-sided materials; single-sided ones are culled) shade with the
+    // flipped normal and tangent frame.
+    const F facing = F(in.frontFacing ? 1.0f : -1.0f);
+    vec3T<F> n = normalize(v.normal) * facing;
+    if (m.normal.texture.valid()) {
+      const vec4T<F> t(v.tangent.xyz() * facing, v.tangent.w);
+      n = perturbNormal(n, t, m.normal.sample(v.uv0, v.uv1).xyz(), m.normalScale);
+    }
+    s.normal = n;
+    s.view = normalize(vec3T<F>(u.cameraPosition) - v.worldPosition);
+    vec3T<F> c = s.emissive + shadePunctualLights(s, v.worldPosition, u.lights);
+    if (u.ibl.valid()) c += shadeImageBasedLighting(u.ibl, s);
+    c = u.toneMapping.apply(c);
+    if constexpr (Mask) {
+      out.discard(base.w < F(m.alphaCutoff));
+      out.color[0] = {c.x, c.y, c.z, F(1.0f)};
+    } else {
+      const F alpha = m.alphaMode == scene::AlphaMode::Blend ? saturate(base.w) : F(1.0f);
+      out.color[0] = {c.x, c.y, c.z, alpha};
+    }
+  }
+};
+
+}  // namespace softgpu::render
