@@ -305,6 +305,9 @@ int runRender(const RenderOptions& o) {
   if (o.time) sceneOnly("--time");
   if (o.frames) sceneOnly("--frames");
   if (o.depthMode) sceneOnly("--depth-mode");
+  if (o.shadows) sceneOnly("--shadows");
+  if (o.fogMode != FogMode::None || o.fogStart || o.fogEnd || o.fogDensity || o.fogColor) sceneOnly("--fog");
+  if (o.motionBlurSamples || o.shutter) sceneOnly("--motion-blur");
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   const fs::path output = outputPath(o);

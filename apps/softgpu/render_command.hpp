@@ -40,6 +40,13 @@ struct RenderOptions {
   std::optional<FrameRange> frames;     ///< --frames A-B
   float fps = 24.0f;                    ///< --fps: frame f is at time f / fps
   std::optional<DepthMode> depthMode;   ///< --depth-mode (default reverse)
+  // glTF scenes: shadows, fog and motion blur (scene_render_command.cpp).
+  std::optional<bool> shadows;          ///< --shadows on|off (default: on with a scene light)
+  FogMode fogMode = FogMode::None;      ///< --fog
+  std::optional<float> fogStart, fogEnd, fogDensity;
+  std::optional<vec3> fogColor;
+  std::optional<int> motionBlurSamples;  ///< --motion-blur SAMPLES
+  std::optional<double> shutter;         ///< --shutter S
 };
 
 /// Adds the `render` subcommand to `app`; parsing fills `options`, which must outlive `app`.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "atomic_file.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/io/image_file.hpp"
+#include "softgpu/render/motion_blur.hpp"
 #include "softgpu/render/scene_flattening.hpp"
 #include "softgpu/render/scene_renderer.hpp"
 #include "softgpu/scene/animation.hpp"
@@ -34,6 +36,43 @@ constexpr float kMaxFps = 10'000.0f;
 
 constexpr std::array<Choice<DepthMode>, 2> kDepthModeChoices{
     {{"reverse", DepthMode::Reverse}, {"standard", DepthMode::Standard}}};
+
+constexpr std::array<Choice<FogMode>, 4> kFogChoices{
+    {{"none", FogMode::None}, {"linear", FogMode::Linear}, {"exp", FogMode::Exp}, {"exp2", FogMode::Exp2}}};
+constexpr float kMaxFogDistance = 1e30f;
+constexpr int kMaxMotionBlurSamples = 1025;
+
+int parseMotionBlurSamples(std::string_view text) {
+  const int n = parseIntBetween(text, 3, kMaxMotionBlurSamples);
+  if (n % 2 == 0) throw std::invalid_argument("expected an odd number of samples (Simpson's rule), got " + std::string(text));
+  return n;
+}
+
+double parseShutter(std::string_view text) {
+  const float s = parseFloatBetween(text, -1.0f, kMaxTime);
+  if (s < 0.0f) throw std::invalid_argument("expected a shutter of at least 0 seconds, got '" + std::string(text) + "'");
+  return s;
+}
+
+/// The scene's fog from the options; the fog parameters need the fog mode that reads them.
+FogSettings sceneFog(const RenderOptions& o) {
+  FogSettings fog;
+  fog.mode = o.fogMode;
+  const bool linear = o.fogMode == FogMode::Linear, exponential = o.fogMode == FogMode::Exp || o.fogMode == FogMode::Exp2;
+  if (o.fogStart && !linear) throw CLI::ValidationError("--fog-start", "needs --fog linear");
+  if (o.fogEnd && !linear) throw CLI::ValidationError("--fog-end", "needs --fog linear");
+  if (o.fogDensity && !exponential) throw CLI::ValidationError("--fog-density", "needs --fog exp or exp2");
+  if (o.fogColor && o.fogMode == FogMode::None) throw CLI::ValidationError("--fog-color", "needs --fog");
+  if (linear && !o.fogEnd) throw CLI::ValidationError("--fog", "linear needs --fog-end (and optionally --fog-start, default 0)");
+  fog.start = o.fogStart.value_or(0.0f);
+  fog.end = o.fogEnd.value_or(1.0f);
+  if (linear && !(fog.end > fog.start))
+    throw CLI::ValidationError("--fog-end", "must be greater than --fog-start (" + std::to_string(fog.start) + "), got " +
+                                                std::to_string(fog.end));
+  fog.density = o.fogDensity.value_or(1.0f);
+  fog.color = o.fogColor.value_or(vec3{0.5f});
+  return fog;
+}
 
 template <class Out, class Parse>
 void addParsed(CLI::App& cmd, const std::string& name, Out& out, Parse parse, const std::string& typeName,
@@ -153,6 +192,36 @@ void addSceneOptions(CLI::App& cmd, RenderOptions& o) {
       [](std::string_view v) { return parseChoice<DepthMode>(v, kDepthModeChoices); }, "reverse|standard",
       "glTF scenes: reverse = reverse-Z, 32-bit float depth, compare greater (default); standard = 24-bit depth, "
       "compare less");
+  addParsed(
+      cmd, "--shadows", o.shadows, [](std::string_view v) { return parseOnOff(v); }, "on|off",
+      "glTF scenes, phong and flat shading: shadow map of the scene's first light (default on when the scene has a "
+      "KHR_lights_punctual light; on without one shadows the default --light-dir light)");
+  addParsed(
+      cmd, "--fog", o.fogMode, [](std::string_view v) { return parseChoice<FogMode>(v, kFogChoices); },
+      "none|linear|exp|exp2", "glTF scenes, lit modes: fog over the distance to the eye (default none)");
+  addParsed(
+      cmd, "--fog-start", o.fogStart, [](std::string_view v) { return parseFloatBetween(v, -kMaxFogDistance, kMaxFogDistance); },
+      "D", "--fog linear: no fog up to distance D (default 0)");
+  addParsed(
+      cmd, "--fog-end", o.fogEnd, [](std::string_view v) { return parseFloatBetween(v, -kMaxFogDistance, kMaxFogDistance); },
+      "D", "--fog linear: only fog from distance D on (required, > --fog-start)");
+  addParsed(
+      cmd, "--fog-density", o.fogDensity,
+      [](std::string_view v) {
+        const float d = parseFloatBetween(v, -1.0f, kMaxFogDistance);
+        if (d < 0.0f) throw std::invalid_argument("expected a density of at least 0, got '" + std::string(v) + "'");
+        return d;
+      },
+      "K", "--fog exp|exp2: density per unit of distance, >= 0 (default 1)");
+  addParsed(
+      cmd, "--fog-color", o.fogColor, [](std::string_view v) { return parseColor(v); }, "R,G,B",
+      "fog color, each channel 0 to 1 (default 0.5,0.5,0.5)");
+  addParsed(
+      cmd, "--motion-blur", o.motionBlurSamples, [](std::string_view v) { return parseMotionBlurSamples(v); },
+      "SAMPLES", "glTF scenes: average SAMPLES sub-frames (odd, 3 to 1025) over [t, t + S] with Simpson's rule");
+  addParsed(
+      cmd, "--shutter", o.shutter, [](std::string_view v) { return parseShutter(v); }, "S",
+      "--motion-blur: shutter interval in seconds, S >= 0 (default 0.5 / FPS with --frames, else 1 / 48)");
 }
 
 int runSceneRender(const RenderOptions& o) {
@@ -163,6 +232,8 @@ int runSceneRender(const RenderOptions& o) {
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   if (o.fps != 24.0f && !o.frames) throw CLI::ValidationError("--fps", "needs --frames");
+  if (o.shutter && !o.motionBlurSamples) throw CLI::ValidationError("--shutter", "needs --motion-blur");
+  const FogSettings fog = sceneFog(o);
   const FrameRange range = o.frames.value_or(FrameRange{0, 0});
   const bool sequence = o.frames.has_value();
   if (!o.depthOut.empty() && range.count() > 1)
@@ -220,6 +291,8 @@ int runSceneRender(const RenderOptions& o) {
   settings.samples = o.settings.samples;
   settings.background = o.settings.background;
   settings.lightDir = o.settings.lightDir;
+  if (o.shadows) settings.shadows = *o.shadows ? render::SceneRenderSettings::Shadows::On : render::SceneRenderSettings::Shadows::Off;
+  settings.fog = fog;
   if (o.size) {
     settings.width = o.size->width;
     settings.height = o.size->height;
@@ -237,15 +310,42 @@ int runSceneRender(const RenderOptions& o) {
   std::ostream& log = o.stats ? std::cerr : std::cout;
   const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
 
+  // Motion blur: sub-frames posed and framed at times across [t, t + S], Simpson-weighted.
+  std::optional<MotionBlur> blur;
+  Image blurred;
+  if (o.motionBlurSamples) {
+    const double shutter = o.shutter.value_or(sequence ? 0.5 / o.fps : 1.0 / 48.0);
+    blur.emplace(settings.width, settings.height, MotionBlurSettings{.samples = *o.motionBlurSamples, .shutter = shutter});
+    blurred = Image(Format::RGBA8_UNORM, settings.width, settings.height);
+  }
+  const auto renderAt = [&](float t) -> const Image& {
+    if (!blur) {
+      const std::vector<scene::Node> pose = poseAt(s, t);
+      renderer.renderFrame(frameCamera(o, s, pose, framing), pose);
+      return renderer.color();
+    }
+    const Image& sum = blur->render(t, [&](double time) -> const Image& {
+      const std::vector<scene::Node> pose = poseAt(s, static_cast<float>(time));
+      renderer.renderFrame(frameCamera(o, s, pose, framing), pose);
+      return renderer.color();
+    });
+    for (int y = 0; y < sum.height(); ++y)
+      for (int x = 0; x < sum.width(); ++x) {
+        vec4 c;
+        std::memcpy(&c, sum.texel(x, y), sizeof c);
+        encodeColor(Format::RGBA8_UNORM, c, blurred.texel(x, y));
+      }
+    return blurred;
+  };
+
   for (int frame = range.first; frame <= range.last; ++frame) {
     const float t = sequence ? static_cast<float>(frame) / o.fps : o.time.value_or(0.0f);
-    const std::vector<scene::Node> pose = poseAt(s, t);
-    const render::SceneViewCamera camera = frameCamera(o, s, pose, framing);
     std::vector<double> frameMs;
     std::vector<StageTimings> stageMs;
+    const Image* frameColor = nullptr;
     for (int i = 0; i <= o.repeat; ++i) {
       const auto start = std::chrono::steady_clock::now();
-      renderer.renderFrame(camera, pose);
+      frameColor = &renderAt(t);
       const auto end = std::chrono::steady_clock::now();
       // With --repeat the first frame only warms up, as for meshes.
       if (i == 0 && o.repeat > 0) continue;
@@ -254,7 +354,7 @@ int runSceneRender(const RenderOptions& o) {
     }
     const fs::path output = pathOf(frame);
     AtomicFile image(output);
-    image.write(encodeImage(renderer.color(), outputFormat, output, {.pngBits = o.pngBits, .alpha = false}));
+    image.write(encodeImage(*frameColor, outputFormat, output, {.pngBits = o.pngBits, .alpha = false}));
     std::optional<AtomicFile> depth;
     if (!o.depthOut.empty()) {
       const std::vector<float> values = renderer.depth().readFloats();

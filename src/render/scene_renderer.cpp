@@ -15,6 +15,7 @@
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
 #include "softgpu/math/projection.hpp"
+#include "softgpu/render/shadow_map.hpp"
 
 namespace softgpu {
 
@@ -235,10 +236,20 @@ struct SceneRenderer::Impl {
   CommandBuffer commands;
   PipelineStatistics stats;
   StageTimings timings;
+  // Shadows: the unculled draws that cast, and one map per light type met so far.
+  ShadowMapRenderer shadowRenderer;
+  FlatScene casterFlat;
+  std::vector<ShadowCaster> casters;
+  std::optional<ShadowMap> directionalMap, spotMap, pointMap;
+  Shadow2DUniforms shadow2D;
+  ShadowCubeUniforms shadowCube;
 
   Impl(Device& d, const scene::Scene& s, const SceneRenderSettings& st)
       : device(d), scene(s), settings(st), flattener(s), color(Format::RGBA8_UNORM, st.width, st.height),
-        depth(depthFormat(), st.width, st.height) {
+        depth(depthFormat(), st.width, st.height), shadowRenderer(d) {
+    st.fog.validate();
+    // Validates the shadow settings up front (ApiError naming the bad one).
+    if (st.shadows != SceneRenderSettings::Shadows::Off) ShadowMap(DirectionalShadowLight{{0, -1, 0}, {vec3(0.0f), vec3(1.0f)}}, shadowSettings());
     if (st.samples != 1 && st.samples != 2 && st.samples != 4 && st.samples != 8 && st.samples != 16)
       throw ApiError("SceneRenderer: samples must be 1, 2, 4, 8 or 16, not " + std::to_string(st.samples));
     if (st.samples > 1) {
@@ -248,6 +259,101 @@ struct SceneRenderer::Impl {
     upload();
     for (const scene::PbrMaterial& m : s.materials) materials.push_back(materialUniforms(m));
     materials.push_back(materialUniforms(scene::PbrMaterial{}));
+  }
+
+  ShadowMapSettings shadowSettings() const {
+    ShadowMapSettings m;
+    m.resolution = settings.shadowResolution;
+    m.pcfRadius = settings.shadowPcfRadius;
+    return m;
+  }
+
+  /// The scene light the lit modes use (the first in the walk), null without one.
+  const scene::Light* sceneLight(const FlatLight*& flatLight) const {
+    flatLight = nullptr;
+    for (const FlatLight& l : flat.lights)
+      if (l.light >= 0 && l.light < static_cast<int>(scene.lights.size())) {
+        flatLight = &l;
+        return &scene.lights[static_cast<std::size_t>(l.light)];
+      }
+    return nullptr;
+  }
+
+  /// Lights the uniforms with the scene light (view space) and records its shadow pass.
+  void prepareLight(const SceneViewCamera& camera, std::span<const scene::Node> pose, SceneUniforms& u) {
+    const FlatLight* fl = nullptr;
+    const scene::Light* light = sceneLight(fl);
+    const mat3 viewLinear = linearPart(camera.view);
+    vec3 worldDirection;  // where a directional light shines, world space
+    if (light) {
+      if (light->type == scene::Light::Type::Directional) {
+        u.lightDir = normalize(-(viewLinear * fl->direction));
+      } else {
+        u.positionalLight = true;
+        u.lightPosition = (camera.view * vec4(fl->position, 1.0f)).xyz();
+        if (light->type == scene::Light::Type::Spot) {
+          u.spotDirection = normalize(viewLinear * fl->direction);
+          u.spotCosOuter = std::cos(light->outerConeAngle);
+          u.spotCosInner = std::cos(light->innerConeAngle);
+        }
+      }
+      worldDirection = fl->direction;
+    } else {
+      worldDirection = -(linearPart(inverse(camera.view)) * u.lightDir);
+    }
+    using Shadows = SceneRenderSettings::Shadows;
+    const bool lit = settings.shading == ShadingMode::Phong || settings.shading == ShadingMode::Flat;
+    const bool shadows = settings.shadows == Shadows::On || (settings.shadows == Shadows::Auto && light);
+    if (!lit || !shadows) return;
+    // Casters: every opaque or masked triangle draw, culled or not (off-screen objects cast).
+    flattener.flatten({camera.view, mat4{}, false}, casterFlat, pose);
+    casters.clear();
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    Bounds bounds{vec3(kInf), vec3(-kInf)};
+    for (const auto* list : {&casterFlat.opaque, &casterFlat.transparent})
+      for (const DrawItem& d : *list) {
+        bounds.min = min(bounds.min, d.boundsMin);
+        bounds.max = max(bounds.max, d.boundsMax);
+        const Topology t = d.key.topology;
+        if (list == &casterFlat.transparent || d.key.skinned ||
+            (t != Topology::TriangleList && t != Topology::TriangleStrip && t != Topology::TriangleFan))
+          continue;  // blended draws do not cast; skinned ones would cast their rest pose
+        const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+        ShadowCaster c;
+        c.vertices = d.key.morphed ? &morphedVertices(d, casterFlat) : &b.vertices;
+        c.stride = sizeof(SceneVertex);
+        c.positionOffset = offsetof(SceneVertex, position);
+        c.indices = &b.indices;
+        c.count = b.indexCount;
+        c.topology = t;
+        c.world = d.world;
+        casters.push_back(c);
+      }
+    if (!(bounds.min.x <= bounds.max.x)) return;
+    ShadowMap* map = nullptr;
+    const auto use = [&](std::optional<ShadowMap>& slot, const auto& shadowLight) {
+      if (slot) slot->setLight(shadowLight);
+      else slot.emplace(shadowLight, shadowSettings());
+      map = &*slot;
+    };
+    if (!light || light->type == scene::Light::Type::Directional) {
+      use(directionalMap, DirectionalShadowLight{worldDirection, bounds});
+    } else if (light->type == scene::Light::Type::Spot) {
+      const ShadowDepthRange r = fitShadowDepthRange(fl->position, bounds);
+      use(spotMap, SpotShadowLight{fl->position, fl->direction, std::clamp(light->outerConeAngle, 1e-3f, 1.5f),
+                                   r.zNear, r.zFar});
+    } else {
+      const ShadowDepthRange r = fitShadowDepthRange(fl->position, bounds);
+      use(pointMap, PointShadowLight{fl->position, r.zNear, r.zFar});
+    }
+    shadowRenderer.record(commands, *map, casters);
+    if (map->type() == ShadowLightType::Point) {
+      shadowCube = map->shadowCube();
+      u.shadowCube = &shadowCube;
+    } else {
+      shadow2D = map->shadow2D();
+      u.shadow2D = &shadow2D;
+    }
   }
 
   Format depthFormat() const {
@@ -323,12 +429,13 @@ struct SceneRenderer::Impl {
 
   /// Blends the morph targets of a draw on the CPU into its own vertex buffer
   /// (glTF 3.7.2.2: position = base + sum of weight * delta, likewise normals and tangents).
-  const Buffer& morphedVertices(const DrawItem& d) {
+  const Buffer& morphedVertices(const DrawItem& d) { return morphedVertices(d, flat); }
+  const Buffer& morphedVertices(const DrawItem& d, const FlatScene& source) {
     const scene::Primitive& prim = scene.meshes[static_cast<std::size_t>(d.mesh)].primitives[static_cast<std::size_t>(d.primitive)];
     const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
     morphScratch = b.rest;
     for (std::uint32_t t = 0; t < d.weightCount; ++t) {
-      const float w = flat.morphWeights[d.firstWeight + t];
+      const float w = source.morphWeights[d.firstWeight + t];
       if (w == 0.0f) continue;
       const scene::MorphTarget& target = prim.targets[t];
       for (std::size_t i = 0; i < target.positions.size(); ++i) morphScratch[i].position += target.positions[i] * w;
@@ -356,14 +463,16 @@ struct SceneRenderer::Impl {
     clear.color[0] = vec4{geometry ? vec3{0.0f} : settings.background, 1.0f};
     clear.depth = clearDepth();
     commands.reset();
-    const bool multisampled = settings.samples > 1;
-    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
-                                         : RenderTarget::of(&color, &depth),
-                            clear);
     SceneUniforms u;
     u.view = camera.view;
     u.viewProjection = viewProjection;
     u.lightDir = normalize(settings.lightDir);
+    u.fog = settings.fog;
+    if (!geometry) prepareLight(camera, pose, u);  // before the pass: records the shadow map
+    const bool multisampled = settings.samples > 1;
+    commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
+                                         : RenderTarget::of(&color, &depth),
+                            clear);
     const mat3 viewLinear = linearPart(camera.view);
     const ScenePipeline* bound = nullptr;
     const PipelineKey* boundKey = nullptr;

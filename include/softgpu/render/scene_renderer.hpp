@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "softgpu/image.hpp"
+#include "softgpu/render/fog.hpp"
 #include "softgpu/render/mesh_renderer.hpp"
 #include "softgpu/render/scene_flattening.hpp"
 #include "softgpu/scene/scene.hpp"
@@ -66,6 +67,17 @@ struct SceneRenderSettings {
   vec3 background{0.0f};              ///< clear color; id and depth modes clear to 0
   vec3 lightDir{0.3f, 0.4f, 1.0f};    ///< view-space direction towards the light
   bool frustumCulling = true;
+  /// Shadows and fog (docs/scene_rendering.md "Scene lights, shadows and fog"). Phong and
+  /// flat light with the scene's first KHR_lights_punctual light when it has one (white, its
+  /// color and intensity ignored; gouraud too), else with lightDir. Shadows: a shadow map of
+  /// that light each frame (directional: fitted to the scene's bounds; spot: its cone; point:
+  /// a cube), sampled by phong and flat; without a scene light the lightDir light gets a
+  /// directional shadow. Auto: on when the scene has a light.
+  enum class Shadows { Auto, On, Off } shadows = Shadows::Auto;
+  int shadowResolution = 2048;  ///< texels per side (per cube face), 1 to Texture::kMaxDimension
+  int shadowPcfRadius = 1;      ///< 0 to kMaxShadowPcfRadius
+  /// Fog in the lit modes (phong, flat, gouraud), over the view-space distance.
+  FogSettings fog;
 };
 
 /// Holds the GPU-side copy of a scene (vertex and index buffers per primitive, uploaded once)

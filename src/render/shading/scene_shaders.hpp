@@ -9,6 +9,8 @@
 #include <cstdint>
 
 #include "lighting.hpp"
+#include "softgpu/render/fog.hpp"
+#include "softgpu/render/shadow_sampling.hpp"
 #include "softgpu/sampler.hpp"
 #include "softgpu/shader.hpp"
 #include "softgpu/texture_functions.hpp"
@@ -44,7 +46,42 @@ struct SceneUniforms {
   float alphaCutoff = 0.5f;
   vec3 lightDir{0.0f, 0.0f, 1.0f};  ///< unit, view space, towards the light
   std::uint32_t idBase = 0;          ///< id of the draw's first triangle minus one (id mode)
+  // The scene light's position, shadow and fog (phong and flat; gouraud: light and fog).
+  bool positionalLight = false;  ///< point or spot: light from lightPosition, not lightDir
+  vec3 lightPosition{0.0f};      ///< view space
+  vec3 spotDirection{0.0f, 0.0f, -1.0f};  ///< view space, unit, where a spot light shines
+  float spotCosOuter = -2.0f;    ///< below -1: no cone (point light)
+  float spotCosInner = 1.0f;
+  const Shadow2DUniforms* shadow2D = nullptr;      ///< directional or spot shadow, null: none
+  const ShadowCubeUniforms* shadowCube = nullptr;  ///< point light shadow, null: none
+  FogSettings fog;               ///< mode None: no fog
 };
+
+/// The unit view-space direction towards the scene light, and the spot cone's smooth falloff
+/// (glTF KHR_lights_punctual: 1 inside the inner cone, 0 outside the outer one).
+template <class F> vec3T<F> sceneLightDirection(const SceneUniforms& u, const vec3T<F>& viewPosition, F& cone) {
+  cone = F(1.0f);
+  if (!u.positionalLight) return vec3T<F>(F(u.lightDir.x), F(u.lightDir.y), F(u.lightDir.z));
+  const vec3T<F> l = normalize(vec3T<F>(F(u.lightPosition.x), F(u.lightPosition.y), F(u.lightPosition.z)) - viewPosition);
+  if (u.spotCosOuter >= -1.0f) {
+    const F cosAngle = -dot(l, vec3T<F>(F(u.spotDirection.x), F(u.spotDirection.y), F(u.spotDirection.z)));
+    const float range = u.spotCosInner - u.spotCosOuter > 1e-4f ? u.spotCosInner - u.spotCosOuter : 1e-4f;
+    const F t = saturate((cosAngle - F(u.spotCosOuter)) * F(1.0f / range));
+    cone = t * t * (F(3.0f) - F(2.0f) * t);
+  }
+  return l;
+}
+
+/// blinnPhong() with the direct light scaled by `visibility` (shadow times cone); with
+/// visibility 1 the same arithmetic, so lit pixels match the unshadowed image exactly.
+template <class F>
+F shadowedBlinnPhong(const vec3T<F>& n, const vec3T<F>& l, const vec3T<F>& v, const F& visibility) {
+  const F nDotL = dot(n, l);
+  const vec3T<F> h = normalize(l + v);
+  const F specular = select(nDotL > F(0.0f), pow32(max(dot(n, h), F(0.0f))), F(0.0f));
+  return min(F(kAmbient) + (F(kDiffuse) * max(nDotL, F(0.0f))) * visibility + (F(kSpecular) * specular) * visibility,
+             F(1.0f));
+}
 
 /// The vertex stage's result, before each shader picks the varyings it needs.
 struct SceneVertexOut {
@@ -53,6 +90,7 @@ struct SceneVertexOut {
   vec3 worldNormal;
   vec2 uv;
   vec4 color;
+  vec3 worldPosition;
 };
 
 inline SceneVertexOut sceneVertex(const SceneUniforms& u, const VertexInput& in, vec4& clip) {
@@ -81,6 +119,7 @@ inline SceneVertexOut sceneVertex(const SceneUniforms& u, const VertexInput& in,
   const vec2 uv = u.uvSet == 1 ? in.attribute2(3) : in.attribute2(2);
   out.uv = (u.uvTransform * vec3{uv, 1.0f}).xy();  // affine, so exact per vertex
   out.color = in.attribute(4);
+  out.worldPosition = world.xyz();
   return out;
 }
 
@@ -116,20 +155,31 @@ template <bool Mask> struct ScenePhongShader {
     vec3T<F> viewPosition;
     vec2T<F> uv;
     vec4T<F> color;
+    vec3T<F> worldPosition;
+    vec3T<F> worldNormal;
   };
   SceneUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
     const SceneVertexOut v = sceneVertex(u, in, clip);
-    return {v.viewNormal, v.viewPosition, v.uv, v.color};
+    return {v.viewNormal, v.viewPosition, v.uv, v.color, v.worldPosition, v.worldNormal};
   }
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     vec3T<F> n = normalize(in.varyings.normal);
-    if (!in.frontFacing) n = -n;
+    vec3T<F> worldNormal = normalize(in.varyings.worldNormal);
+    if (!in.frontFacing) {
+      n = -n;
+      worldNormal = -worldNormal;
+    }
     const vec3T<F> v = -normalize(in.varyings.viewPosition);
-    const F light = blinnPhong(n, vec3T<F>(u.lightDir), v);
+    F visibility(1.0f);
+    const vec3T<F> l = sceneLightDirection(u, in.varyings.viewPosition, visibility);
+    if (u.shadow2D) visibility = visibility * shadowVisibility(*u.shadow2D, in.varyings.worldPosition, worldNormal);
+    if (u.shadowCube) visibility = visibility * shadowVisibility(*u.shadowCube, in.varyings.worldPosition, worldNormal);
+    const F light = shadowedBlinnPhong(n, l, v, visibility);
     const vec4T<F> base = sceneBaseColor(u, in.varyings.color, in.varyings.uv);
-    writeSceneColor<Mask>(u, vec3T<F>{base.x * light, base.y * light, base.z * light}, base.w, out);
+    const vec3T<F> rgb = applyFog(u.fog, vec3T<F>{base.x * light, base.y * light, base.z * light}, in.varyings.viewPosition);
+    writeSceneColor<Mask>(u, rgb, base.w, out);
   }
 };
 
@@ -141,6 +191,7 @@ template <bool Mask> struct SceneGouraudShader {
     F back;
     vec2T<F> uv;
     vec4T<F> color;
+    vec3T<F> viewPosition;
   };
   SceneUniforms u;
 
@@ -148,12 +199,15 @@ template <bool Mask> struct SceneGouraudShader {
     const SceneVertexOut o = sceneVertex(u, in, clip);
     const vec3 n = normalize(o.viewNormal);
     const vec3 v = -normalize(o.viewPosition);
-    return {blinnPhong(n, u.lightDir, v), blinnPhong(-n, u.lightDir, v), o.uv, o.color};
+    float cone = 1.0f;
+    const vec3 l = sceneLightDirection(u, o.viewPosition, cone);
+    return {shadowedBlinnPhong(n, l, v, cone), shadowedBlinnPhong(-n, l, v, cone), o.uv, o.color, o.viewPosition};
   }
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const F light = in.frontFacing ? in.varyings.front : in.varyings.back;
     const vec4T<F> base = sceneBaseColor(u, in.varyings.color, in.varyings.uv);
-    writeSceneColor<Mask>(u, vec3T<F>{base.x * light, base.y * light, base.z * light}, base.w, out);
+    const vec3T<F> rgb = applyFog(u.fog, vec3T<F>{base.x * light, base.y * light, base.z * light}, in.varyings.viewPosition);
+    writeSceneColor<Mask>(u, rgb, base.w, out);
   }
 };
 
