@@ -108,6 +108,7 @@ Image renderGroundBox(SceneRenderSettings::Shadows shadows, ShadingMode mode = S
   settings.width = settings.height = kSize;
   settings.shading = mode;
   settings.shadows = shadows;
+  settings.shadowResolution = 512;  // 64 texels per unit: the tested points are >= 0.1 from the edges
   SceneRenderer renderer(device, s, settings);
   renderer.renderFrame(lookAtViewCamera(kCamera));
   return renderer.color();
@@ -150,6 +151,7 @@ TEST(SceneShadows, SpotAndPointLightsCastTheBoxShadow) {
     Device device{DeviceOptions{.threads = 2}};
     SceneRenderSettings settings;
     settings.width = settings.height = kSize;
+    settings.shadowResolution = 512;
     const SceneViewCamera camera = lookAtViewCamera(kCamera);
     const auto under = pixelOf(camera, {0.0f, 0.0f, 0.3f}), away = pixelOf(camera, {0.0f, 0.0f, 1.5f});
     SceneRenderer renderer(device, s, settings);
@@ -169,6 +171,7 @@ TEST(SceneShadows, DefaultLightGetsADirectionalShadowWhenAskedFor) {
   Device device{DeviceOptions{.threads = 2}};
   SceneRenderSettings settings;
   settings.width = settings.height = kSize;
+  settings.shadowResolution = 512;
   const SceneViewCamera camera = lookAtViewCamera(kCamera);
   // The view-space light straight down the world's -y: view = rotation only here.
   settings.lightDir = linearPart(camera.view) * vec3{0.0f, 1.0f, 0.0f};
