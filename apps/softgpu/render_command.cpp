@@ -319,6 +319,9 @@ int runRender(const RenderOptions& o) {
   if (!o.environment.empty()) sceneOnly("--env");
   if (o.exposure) sceneOnly("--exposure");
   if (o.toneMap) sceneOnly("--tone-map");
+  if (o.shadows) sceneOnly("--shadows");
+  if (o.fogMode != FogMode::None || o.fogStart || o.fogEnd || o.fogDensity || o.fogColor) sceneOnly("--fog");
+  if (o.motionBlurSamples || o.shutter) sceneOnly("--motion-blur");
   if (!o.depthOut.empty() && o.settings.shading != ShadingMode::Depth)
     throw CLI::ValidationError("--depth-out", "needs --shading depth");
   const fs::path output = outputPath(o);

@@ -45,6 +45,13 @@ struct RenderOptions {
   std::string environment;              ///< --env FILE: empty = the built-in sky
   std::optional<float> exposure;        ///< --exposure E (default 1)
   std::optional<render::ToneMapOperator> toneMap;  ///< --tone-map (default neutral)
+  // glTF scenes: shadows, fog and motion blur (scene_render_command.cpp).
+  std::optional<bool> shadows;          ///< --shadows on|off (default: on with a scene light)
+  FogMode fogMode = FogMode::None;      ///< --fog
+  std::optional<float> fogStart, fogEnd, fogDensity;
+  std::optional<vec3> fogColor;
+  std::optional<int> motionBlurSamples;  ///< --motion-blur SAMPLES
+  std::optional<double> shutter;         ///< --shutter S
 };
 
 /// Adds the `render` subcommand to `app`; parsing fills `options`, which must outlive `app`.
