@@ -278,6 +278,11 @@ int runSceneRender(const RenderOptions& o) {
   }
   if (o.shutter && !o.motionBlurSamples) throw CLI::ValidationError("--shutter", "needs --motion-blur");
   const FogSettings fog = sceneFog(o);
+  // The pbr mode has neither shadows nor fog yet: refuse the options rather than ignore them.
+  if (pbr && o.shadows.value_or(false))
+    throw CLI::ValidationError("--shadows", "on needs --shading phong or flat (the pbr mode has no shadows yet)");
+  if (pbr && fog.mode != FogMode::None)
+    throw CLI::ValidationError("--fog", "needs --shading phong, flat or gouraud (the pbr mode has no fog yet)");
   const FrameRange range = o.frames.value_or(FrameRange{0, 0});
   const bool sequence = o.frames.has_value();
   if (!o.depthOut.empty() && range.count() > 1)

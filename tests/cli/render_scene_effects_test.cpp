@@ -97,10 +97,11 @@ using RenderSceneEffects = CliTest;
 TEST_F(RenderSceneEffects, ShadowsDarkenTheClosedFormShadowOnly) {
   writeFile(dir / "shadow.gltf", shadowSceneJson());
   for (const char* mode : {"on", "off"}) {
-    const RunResult r = run({"render", "shadow.gltf", "--size", "64x64", "--shadows", mode, "-o", std::string(mode) + ".png"});
+    const RunResult r = run({"render", "shadow.gltf", "--size", "64x64", "--shading", "phong", "--shadows", mode, "-o",
+                             std::string(mode) + ".png"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
   }
-  ASSERT_EQ(run({"render", "shadow.gltf", "--size", "64x64", "-o", "default.png"}).exitCode, 0);
+  ASSERT_EQ(run({"render", "shadow.gltf", "--size", "64x64", "--shading", "phong", "-o", "default.png"}).exitCode, 0);
   const RgbImage on = readPng(dir / "on.png"), off = readPng(dir / "off.png"), byDefault = readPng(dir / "default.png");
   ASSERT_FALSE(on.empty());
   ASSERT_FALSE(off.empty());
@@ -119,8 +120,8 @@ TEST_F(RenderSceneEffects, ShadowsDarkenTheClosedFormShadowOnly) {
 
 TEST_F(RenderSceneEffects, FogBlendsFarPixelsTowardsTheFogColor) {
   writeFile(dir / "shadow.gltf", shadowSceneJson());
-  ASSERT_EQ(run({"render", "shadow.gltf", "--size", "64x64", "--shadows", "off", "-o", "clear.png"}).exitCode, 0);
-  const RunResult r = run({"render", "shadow.gltf", "--size", "64x64", "--shadows", "off", "--fog", "exp",
+  ASSERT_EQ(run({"render", "shadow.gltf", "--size", "64x64", "--shading", "phong", "--shadows", "off", "-o", "clear.png"}).exitCode, 0);
+  const RunResult r = run({"render", "shadow.gltf", "--size", "64x64", "--shading", "phong", "--shadows", "off", "--fog", "exp",
                            "--fog-density", "0.2", "--fog-color", "0,0,1", "-o", "fog.png"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const RgbImage clear = readPng(dir / "clear.png"), fog = readPng(dir / "fog.png");
