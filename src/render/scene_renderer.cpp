@@ -199,9 +199,9 @@ mat4 projectionMatrix(const scene::SceneCamera& lens, float imageAspect, DepthMo
                  : perspective(lens.yfov, aspect, lens.znear, lens.zfar);
 }
 
-Bounds sceneBounds(const scene::Scene& scene, std::span<const scene::Node> pose) {
-  FlatScene flat;
-  SceneFlattener(scene).flatten(FlattenView{mat4{}, mat4{}, false}, flat, pose);
+namespace {
+/// The world box of every draw of a flattened frame (empty: +inf to -inf).
+Bounds drawBounds(const FlatScene& flat) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   Bounds b{vec3(kInf), vec3(-kInf)};
   for (const auto* list : {&flat.opaque, &flat.transparent})
@@ -210,6 +210,13 @@ Bounds sceneBounds(const scene::Scene& scene, std::span<const scene::Node> pose)
       b.max = max(b.max, d.boundsMax);
     }
   return b;
+}
+}  // namespace
+
+Bounds sceneBounds(const scene::Scene& scene, std::span<const scene::Node> pose) {
+  FlatScene flat;
+  SceneFlattener(scene).flatten(FlattenView{mat4{}, mat4{}, false}, flat, pose);
+  return drawBounds(flat);
 }
 
 struct SceneRenderer::Impl {
@@ -317,12 +324,9 @@ struct SceneRenderer::Impl {
     // Casters: every opaque or masked triangle draw, culled or not (off-screen objects cast).
     flattener.flatten({camera.view, mat4{}, false}, casterFlat, pose);
     casters.clear();
-    constexpr float kInf = std::numeric_limits<float>::infinity();
-    Bounds bounds{vec3(kInf), vec3(-kInf)};
+    const Bounds bounds = drawBounds(casterFlat);
     for (const auto* list : {&casterFlat.opaque, &casterFlat.transparent})
       for (const DrawItem& d : *list) {
-        bounds.min = min(bounds.min, d.boundsMin);
-        bounds.max = max(bounds.max, d.boundsMax);
         const Topology t = d.key.topology;
         if (list == &casterFlat.transparent || d.key.skinned ||
             (t != Topology::TriangleList && t != Topology::TriangleStrip && t != Topology::TriangleFan))
