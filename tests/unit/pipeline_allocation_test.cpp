@@ -3,10 +3,10 @@
 // the global operator new for this test binary.
 #include <gtest/gtest.h>
 
-#include <memory>
-
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "softgpu/command_buffer.hpp"
@@ -18,23 +18,44 @@
 
 namespace {
 std::atomic<long> gAllocations{0};
+
+// Every replaceable form of new is replaced, the nothrow ones too (std::stable_sort's temporary
+// buffer uses them): a form left to the runtime would be freed here by a mismatched free().
+void* countedAllocate(std::size_t size, std::size_t align) noexcept {
+  ++gAllocations;
+  if (align <= alignof(std::max_align_t)) return std::malloc(size ? size : 1);
+  return std::aligned_alloc(align, (size + align - 1) / align * align);
+}
+void* countedAllocateOrThrow(std::size_t size, std::size_t align) {
+  if (void* p = countedAllocate(size, align)) return p;
+  throw std::bad_alloc();
+}
 }  // namespace
 
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
+void* operator new(std::size_t size) { return countedAllocateOrThrow(size, 0); }
+void* operator new[](std::size_t size) { return countedAllocateOrThrow(size, 0); }
+void* operator new(std::size_t size, std::align_val_t a) { return countedAllocateOrThrow(size, std::size_t(a)); }
+void* operator new[](std::size_t size, std::align_val_t a) { return countedAllocateOrThrow(size, std::size_t(a)); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return countedAllocate(size, 0); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return countedAllocate(size, 0); }
+void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return countedAllocate(size, std::size_t(a));
 }
-void* operator new(std::size_t size, std::align_val_t align) {
-  ++gAllocations;
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
+void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return countedAllocate(size, std::size_t(a));
 }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace softgpu {
 namespace {

@@ -12,8 +12,8 @@
 #include "softgpu/detail/color_output.hpp"
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/fragment_invocation.hpp"
 #include "softgpu/detail/quad_access.hpp"
-#include "softgpu/detail/varying_interpolation.hpp"
 
 namespace softgpu::detail {
 
@@ -51,8 +51,10 @@ SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, cons
   return live;
 }
 
-// flatten: the shader and the lane math (std::experimental::simd's helpers, normalize, ...)
-// are inlined into the kernel; without it g++ leaves some as calls passing whole vectors.
+// flatten: the lane math (std::experimental::simd's helpers) is inlined into the kernel;
+// without it g++ leaves some as calls passing whole vectors. The shader itself runs in
+// runFragmentShader, one copy per shader type, and the general depth/stencil and color paths
+// are the library's.
 // Returns the lanes whose fragments were written (bit i = lane i).
 //
 // kDepthResolved: the batch holds only fragments that the visibility pass (testVisibility)
@@ -60,7 +62,6 @@ SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, cons
 template <class S, bool kDepthResolved = false>
 SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
                                              const AttachmentSet& attachments, FragmentCounters& counters) {
-  using VaryingsF = typename S::template Varyings<Lanes>;
   constexpr bool kEarlyDepth = hasEarlyFragmentTests<S>();
   static_assert(!kDepthResolved || kEarlyDepth, "only early-tested shaders are shaded after a visibility pass");
   const DrawContext& draw = *prim.draw;
@@ -84,16 +85,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
     if (none(live)) return 0;
   }
 
-  FragmentInput<Lanes, VaryingsF> in{};
-  const Lanes invW = evaluatePlane(prim.invW, dx, dy);
-  interpolateVaryings<S>(prim, dx, dy, invW, in.varyings);
-  in.fragCoord = {px, py, depth, invW};
-  in.frontFacing = prim.frontFacing;
-  in.primitiveId = prim.primitiveId;
-
-  FragmentOutput<Lanes, shaderColorOutputs<S>()> out{};
-  out.depth = depth;
-  shader.fragment(in, out);
+  const auto out = runFragmentShader(shader, prim, px, py, dx, dy, depth);
   counters.fragmentsShaded += static_cast<std::uint64_t>(stdx::popcount(live));
 
   if constexpr (!kEarlyDepth) {

@@ -13,30 +13,10 @@
 #include "softgpu/detail/color_output.hpp"
 #include "softgpu/detail/depth_stencil_test.hpp"
 #include "softgpu/detail/draw_context.hpp"
+#include "softgpu/detail/fragment_invocation.hpp"
 #include "softgpu/detail/sample_coverage.hpp"
-#include "softgpu/detail/varying_interpolation.hpp"
 
 namespace softgpu::detail {
-
-/// One shader invocation per lane at window position (x, y) = ref + (dx, dy).
-template <class S>
-FragmentOutput<Lanes, shaderColorOutputs<S>()> runFragmentShader(const S& shader, const RasterPrimitive& prim,
-                                                                  const Lanes& x, const Lanes& y, const Lanes& dx,
-                                                                  const Lanes& dy, const Lanes& depth, int sampleId,
-                                                                  vec2 samplePosition) {
-  FragmentInput<Lanes, typename S::template Varyings<Lanes>> in{};
-  const Lanes invW = evaluatePlane(prim.invW, dx, dy);
-  interpolateVaryings<S>(prim, dx, dy, invW, in.varyings);
-  in.fragCoord = {x, y, depth, invW};
-  in.frontFacing = prim.frontFacing;
-  in.primitiveId = prim.primitiveId;
-  in.sampleId = sampleId;
-  in.samplePosition = samplePosition;
-  FragmentOutput<Lanes, shaderColorOutputs<S>()> out{};
-  out.depth = depth;
-  shader.fragment(in, out);
-  return out;
-}
 
 /// Returns the lanes whose every sample was written (bit i = lane i), the pixels a later
 /// fragment overwrote whole, as the 1-sample kernel's result means.
