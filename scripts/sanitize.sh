@@ -20,7 +20,9 @@ for kind in "${kinds[@]}"; do
     *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
   esac
   build="$root/build/sanitize-$kind"
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGPU_SANITIZE="$flags" \
+  # -g1: line tables are all the reports need (see scripts/test.sh).
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+        -DSOFTGPU_SANITIZE="$flags" \
         -DSOFTGPU_BUILD_BENCH=OFF > /dev/null
   cmake --build "$build" -j"$(nproc)" --target "$target"
   echo "== $target under -fsanitize=$flags (filter $filter)"
