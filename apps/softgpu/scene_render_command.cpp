@@ -231,11 +231,11 @@ void addSceneOptions(CLI::App& cmd, RenderOptions& o) {
       "clamp)");
   addParsed(
       cmd, "--shadows", o.shadows, [](std::string_view v) { return parseOnOff(v); }, "on|off",
-      "glTF scenes, phong and flat shading: shadow map of the scene's first light (default on when the scene has a "
-      "KHR_lights_punctual light; on without one shadows the default --light-dir light)");
+      "glTF scenes, pbr, phong and flat shading: shadow map of the scene's first light (default on when the scene has "
+      "a KHR_lights_punctual light; on without one shadows the default --light light in phong and flat)");
   addParsed(
       cmd, "--fog", o.fogMode, [](std::string_view v) { return parseChoice<FogMode>(v, kFogChoices); },
-      "none|linear|exp|exp2", "glTF scenes, lit modes: fog over the distance to the eye (default none)");
+      "none|linear|exp|exp2", "glTF scenes, lit modes (pbr, phong, flat, gouraud): fog over the distance to the eye (default none)");
   addParsed(
       cmd, "--fog-start", o.fogStart, [](std::string_view v) { return parseFloatBetween(v, -kMaxFogDistance, kMaxFogDistance); },
       "D", "--fog linear: no fog up to distance D (default 0)");
@@ -278,11 +278,6 @@ int runSceneRender(const RenderOptions& o) {
   }
   if (o.shutter && !o.motionBlurSamples) throw CLI::ValidationError("--shutter", "needs --motion-blur");
   const FogSettings fog = sceneFog(o);
-  // The pbr mode has neither shadows nor fog yet: refuse the options rather than ignore them.
-  if (pbr && o.shadows.value_or(false))
-    throw CLI::ValidationError("--shadows", "on needs --shading phong or flat (the pbr mode has no shadows yet)");
-  if (pbr && fog.mode != FogMode::None)
-    throw CLI::ValidationError("--fog", "needs --shading phong, flat or gouraud (the pbr mode has no fog yet)");
   const FrameRange range = o.frames.value_or(FrameRange{0, 0});
   const bool sequence = o.frames.has_value();
   if (!o.depthOut.empty() && range.count() > 1)

@@ -320,7 +320,26 @@ struct SceneRenderer::Impl {
     using Shadows = SceneRenderSettings::Shadows;
     const bool lit = settings.shading == ShadingMode::Phong || settings.shading == ShadingMode::Flat;
     const bool shadows = settings.shadows == Shadows::On || (settings.shadows == Shadows::Auto && light);
-    if (!lit || !shadows) return;
+    if (lit && shadows) recordShadow(light, fl, worldDirection, camera, pose, u.shadow2D, u.shadowCube);
+  }
+
+  /// The PBR mode's shadow: of the scene's first light (lights[0] of the PBR uniforms, as
+  /// both walk flat.lights in order), when shadows are on or automatic; a scene without
+  /// punctual lights has nothing to shadow (image-based light is not shadowed).
+  void preparePbrShadow(const SceneViewCamera& camera, std::span<const scene::Node> pose, ScenePbrUniforms& u) {
+    const FlatLight* fl = nullptr;
+    const scene::Light* light = sceneLight(fl);
+    if (!light || settings.shadows == SceneRenderSettings::Shadows::Off) return;
+    recordShadow(light, fl, fl->direction, camera, pose, u.shadow2D, u.shadowCube);
+    if (u.shadow2D || u.shadowCube) u.shadowedLight = 0;
+  }
+
+  /// Records the shadow pass of `light` (null: the default directional light shining along
+  /// worldDirection) over every opaque caster and points `shadow2D` or `shadowCube` at the
+  /// map's uniforms; both stay null when nothing casts.
+  void recordShadow(const scene::Light* light, const FlatLight* fl, const vec3& worldDirection,
+                    const SceneViewCamera& camera, std::span<const scene::Node> pose,
+                    const Shadow2DUniforms*& outShadow2D, const ShadowCubeUniforms*& outShadowCube) {
     // Casters: every opaque or masked triangle draw, culled or not (off-screen objects cast).
     flattener.flatten({camera.view, mat4{}, false}, casterFlat, pose);
     casters.clear();
@@ -362,10 +381,10 @@ struct SceneRenderer::Impl {
     shadowRenderer.record(commands, *map, casters);
     if (map->type() == ShadowLightType::Point) {
       shadowCube = map->shadowCube();
-      u.shadowCube = &shadowCube;
+      outShadowCube = &shadowCube;
     } else {
       shadow2D = map->shadow2D();
-      u.shadow2D = &shadow2D;
+      outShadow2D = &shadow2D;
     }
   }
 
@@ -469,11 +488,12 @@ struct SceneRenderer::Impl {
     u.toneMapping.op = p.toneMap;
     u.toneMapping.exposure = p.exposure;
     u.toneMapping.encodeSrgb = true;  // color() is UNORM holding display values
+    u.fog = settings.fog;
+    u.view = camera.view;
     return u;
   }
 
-  void recordPbrDraws(const SceneViewCamera& camera, const mat4& viewProjection) {
-    ScenePbrUniforms u = pbrFrameUniforms(camera, viewProjection);
+  void recordPbrDraws(ScenePbrUniforms u) {
     const ScenePbrPipeline* bound = nullptr;
     for (const auto* list : {&flat.opaque, &flat.transparent})
       for (const DrawItem& d : *list) {
@@ -578,12 +598,17 @@ struct SceneRenderer::Impl {
     clear.depth = clearDepth();
     commands.reset();
     // Shadow passes, when the frame has them, go ahead of the main pass.
+    ScenePbrUniforms pbrUniforms;
+    if (settings.pbr.enabled) {
+      pbrUniforms = pbrFrameUniforms(camera, viewProjection);
+      preparePbrShadow(camera, pose, pbrUniforms);
+    }
     const SceneUniforms u = settings.pbr.enabled ? SceneUniforms{} : frameUniforms(camera, viewProjection, pose);
     const bool multisampled = settings.samples > 1;
     commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
                                          : RenderTarget::of(&color, &depth),
                             clear);
-    if (settings.pbr.enabled) recordPbrDraws(camera, viewProjection);
+    if (settings.pbr.enabled) recordPbrDraws(pbrUniforms);
     else recordDraws(camera, u);
     commands.endRendering();
     if (multisampled) {

@@ -134,6 +134,27 @@ TEST_F(RenderSceneEffects, FogBlendsFarPixelsTowardsTheFogColor) {
   EXPECT_NEAR(fog.at(px, py)[2], clear.at(px, py)[2] * f + 255.0f * (1.0f - f), 3.0);
 }
 
+TEST_F(RenderSceneEffects, PbrShadowsAndFogToo) {
+  writeFile(dir / "shadow.gltf", shadowSceneJson());
+  for (const char* mode : {"on", "off"}) {
+    const RunResult r = run({"render", "shadow.gltf", "--size", "64x64", "--shadows", mode, "-o", std::string(mode) + ".png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const RunResult fogged = run({"render", "shadow.gltf", "--size", "64x64", "--shadows", "off", "--fog", "exp",
+                                "--fog-density", "0.5", "--fog-color", "0,0,1", "-o", "fog.png"});
+  ASSERT_EQ(fogged.exitCode, 0) << fogged.err;
+  const RgbImage on = readPng(dir / "on.png"), off = readPng(dir / "off.png"), fog = readPng(dir / "fog.png");
+  ASSERT_FALSE(on.empty());
+  const auto [sx, sy] = groundPixel(0.0f, 0.3f);
+  // The default material is a rough metal, lit mostly by the default sky: a smaller step.
+  EXPECT_LT(on.at(sx, sy)[0] + 15, off.at(sx, sy)[0]) << "pbr (the glTF default) shadows the ground under the box";
+  const auto [lx, ly] = groundPixel(2.0f, 1.0f);
+  EXPECT_EQ(std::memcmp(on.at(lx, ly), off.at(lx, ly), 3), 0) << "lit ground is unchanged";
+  const auto [fx, fy] = groundPixel(2.0f, -3.0f);  // far ground: mostly fog
+  EXPECT_GT(fog.at(fx, fy)[2], off.at(fx, fy)[2] + 40);
+  EXPECT_LT(fog.at(fx, fy)[0] + 40, off.at(fx, fy)[0]);
+}
+
 TEST_F(RenderSceneEffects, MotionBlurGivesAMovingEdgeIntermediateValues) {
   // A unit quad sliding from x = 0 to x = 1 over one second, an orthographic camera showing
   // x, y in [-2, 2] (16 pixels per unit), unlit white on black.
@@ -150,16 +171,23 @@ TEST_F(RenderSceneEffects, MotionBlurGivesAMovingEdgeIntermediateValues) {
     return a;
   };
   ASSERT_EQ(run(withArgs({"-o", "sharp.png"})).exitCode, 0);
+  ASSERT_EQ(run(withArgs({"--time", "0.5", "-o", "half.png"})).exitCode, 0);
   const RunResult r = run(withArgs({"--motion-blur", "9", "--shutter", "1", "-o", "blur.png"}));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const RunResult frames = run(withArgs({"--motion-blur", "5", "--shutter", "0.5", "--frames", "0-1", "--fps", "2",
                                          "-o", "f%d.png"}));
   ASSERT_EQ(frames.exitCode, 0) << frames.err;
   const RgbImage sharp = readPng(dir / "sharp.png"), blur = readPng(dir / "blur.png");
-  const RgbImage f0 = readPng(dir / "f0.png"), f1 = readPng(dir / "f1.png");
+  const RgbImage f0 = readPng(dir / "f0.png"), f1 = readPng(dir / "f1.png"), half = readPng(dir / "half.png");
   ASSERT_FALSE(sharp.empty());
   ASSERT_FALSE(blur.empty());
   const int row = 32;
+  // --time 0.5 samples the animation halfway: the quad spans x in [0, 1] instead of [-0.5, 0.5].
+  ASSERT_FALSE(half.empty());
+  EXPECT_EQ(sharp.at(28, row)[0], 255);  // x = -0.22
+  EXPECT_EQ(half.at(28, row)[0], 0);
+  EXPECT_EQ(sharp.at(44, row)[0], 0);    // x = 0.78
+  EXPECT_EQ(half.at(44, row)[0], 255);
   // World x = 1 (pixel 48): outside the quad at t = 0, inside for the second half of the shutter.
   EXPECT_EQ(sharp.at(48, row)[0], 0);
   EXPECT_GT(blur.at(48, row)[0], 60);

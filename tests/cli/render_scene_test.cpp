@@ -95,8 +95,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"fog_color_short", scene({"--fog", "exp", "--fog-color", "0.5,0.5"}), "--fog-color"},
         BadScene{"fog_color_without_fog", scene({"--fog-color", "0.5,0.5,0.5"}), "--fog-color"},
         BadScene{"fog_for_obj", {"render", "cube", "--fog", "exp"}, "--fog"},
-        BadScene{"shadows_with_pbr", scene({"--shadows", "on"}), "--shadows"},
-        BadScene{"fog_with_pbr", scene({"--fog", "exp"}), "--fog"},
         BadScene{"motion_blur_even", scene({"--motion-blur", "4"}), "--motion-blur"},
         BadScene{"motion_blur_one", scene({"--motion-blur", "1"}), "--motion-blur"},
         BadScene{"motion_blur_word", scene({"--motion-blur", "many"}), "--motion-blur"},

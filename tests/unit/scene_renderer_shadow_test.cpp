@@ -1,7 +1,8 @@
 // SceneRenderer's scene lights, shadows and fog on scenes built in code: a box floating over
 // a ground plane under a KHR_lights_punctual light straight down shadows the square under it
 // (closed form) and leaves lit pixels bit for bit as without shadows; fog at a far plane
-// follows OpenGL's formula; bad shadow and fog settings are ApiErrors.
+// follows OpenGL's formula; the PBR mode shadows its first light and fogs its radiance; bad
+// shadow and fog settings are ApiErrors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
+#include "softgpu/render/environment.hpp"
 #include "softgpu/render/scene_renderer.hpp"
 
 namespace softgpu::render {
@@ -217,6 +219,87 @@ TEST(SceneFog, FarPlaneFollowsTheFogFormula) {
       const float expected = (base[k] / 255.0f) * f + settings.fog.color[k] * (1.0f - f);
       EXPECT_NEAR(p[k] / 255.0f, expected, 1.5f / 255.0f) << static_cast<int>(fc.mode) << " channel " << k;
     }
+  }
+}
+
+SceneRenderSettings pbrSettings(const Environment* environment) {
+  SceneRenderSettings settings;
+  settings.width = settings.height = kSize;
+  settings.shadowResolution = 512;
+  settings.pbr.enabled = true;
+  settings.pbr.environment = environment;
+  settings.pbr.toneMap = ToneMapOperator::None;
+  return settings;
+}
+
+Image renderPbr(const scene::Scene& s, const SceneRenderSettings& settings, const Camera& camera = kCamera) {
+  Device device{DeviceOptions{.threads = 2}};
+  SceneRenderer renderer(device, s, settings);
+  renderer.renderFrame(lookAtViewCamera(camera));
+  return renderer.color();
+}
+
+TEST(ScenePbrShadows, FirstLightIsShadowedAndTheEnvironmentIsNot) {
+  EnvironmentOptions small;
+  small.specularSize = 16;
+  small.specularLevels = 3;
+  small.specularSamples = 16;
+  small.lutSize = 16;
+  small.lutSamples = 64;
+  const Environment sky = Environment::uniform(vec3(0.15f), small);
+  scene::Scene s = groundBoxScene();
+  scene::PbrMaterial matte;  // white, rough, not metal (the glTF default material is metal)
+  matte.baseColorFactor = {0.8f, 0.8f, 0.8f, 1.0f};
+  matte.metallicFactor = 0.0f;
+  matte.roughnessFactor = 0.8f;
+  s.materials.push_back(matte);
+  for (scene::SceneMesh& m : s.meshes) m.primitives[0].material = 0;
+  s.lights[0].intensity = 3.0f;
+  SceneRenderSettings settings = pbrSettings(&sky);
+  settings.shadows = SceneRenderSettings::Shadows::Off;
+  const Image off = renderPbr(s, settings);
+  settings.shadows = SceneRenderSettings::Shadows::Auto;  // the scene has a light: on
+  const Image on = renderPbr(s, settings);
+  // The same scene without its light: what the environment alone gives.
+  scene::Scene dark = s;
+  dark.lights.clear();
+  dark.nodes.pop_back();
+  dark.roots.pop_back();
+  const Image skyOnly = renderPbr(dark, settings);
+  const SceneViewCamera camera = lookAtViewCamera(kCamera);
+  for (vec3 shadowed : {vec3{0.0f, 0.0f, 0.35f}, vec3{-0.3f, 0.0f, 0.3f}, vec3{0.3f, 0.0f, 0.1f}}) {
+    const auto xy = pixelOf(camera, shadowed);
+    EXPECT_EQ(pixel(on, xy), pixel(skyOnly, xy)) << "in the shadow only the environment lights " << shadowed.z;
+    EXPECT_GT(pixel(off, xy)[0], pixel(on, xy)[0] + 60);
+  }
+  for (vec3 lit : {vec3{2.0f, 0.0f, 1.0f}, vec3{-1.5f, 0.0f, 2.0f}, vec3{0.0f, 0.0f, 1.2f}}) {
+    const auto xy = pixelOf(camera, lit);
+    EXPECT_EQ(pixel(on, xy), pixel(off, xy)) << "lit pixels are bit for bit unshadowed " << lit.x << "," << lit.z;
+  }
+}
+
+TEST(ScenePbrFog, EmissivePlaneFogsItsRadianceBeforeTheToneCurve) {
+  // An emissive black plane, no lights, no environment: the radiance is the emission alone.
+  scene::Scene s;
+  addMesh(s, square(100.0f), {0.0f, 0.0f, -20.0f});
+  scene::PbrMaterial glow;
+  glow.baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f};
+  glow.emissiveFactor = {0.6f, 0.3f, 0.1f};
+  s.materials.push_back(glow);
+  s.meshes[0].primitives[0].material = 0;
+  Camera c;
+  c.eye = {0.0f, 0.0f, 0.0f};
+  c.target = {0.0f, 0.0f, -1.0f};
+  c.zFar = 1000.0f;
+  SceneRenderSettings settings = pbrSettings(nullptr);
+  settings.fog = {.mode = FogMode::Exp, .color = {0.1f, 0.2f, 0.8f}, .density = 0.04f};
+  const Image fogged = renderPbr(s, settings, c);
+  const float f = std::exp(-0.04f * 20.0f);  // the center pixel's distance is 20
+  const auto p = pixel(fogged, {kSize / 2, kSize / 2});
+  const auto srgb = [](float v) { return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f; };
+  for (int k = 0; k < 3; ++k) {
+    const float radiance = glow.emissiveFactor[k] * f + settings.fog.color[k] * (1.0f - f);
+    EXPECT_NEAR(p[k] / 255.0f, srgb(radiance), 1.5f / 255.0f) << "channel " << k;
   }
 }
 

@@ -210,13 +210,17 @@ struct PunctualLightList {
   }
 };
 
-/// The sum of every light's contribution at world position p.
+/// The sum of every light's contribution at world position p; the contribution of light
+/// `shadowedLight` (an index into the list, -1: none) is scaled by `visibility`, the lit
+/// fraction its shadow map gives.
 template <class F>
-vec3T<F> shadePunctualLights(const PbrSurface<F>& s, const vec3T<F>& p, const PunctualLightList& list) {
+vec3T<F> shadePunctualLights(const PbrSurface<F>& s, const vec3T<F>& p, const PunctualLightList& list,
+                             int shadowedLight = -1, const F& visibility = F(1.0f)) {
   vec3T<F> sum(F(0.0f));
   for (int i = 0; i < list.count; ++i) {
     const LightIncidence<F> in = lightIncidence(list.lights[i], p);
-    sum += shadeLight(s, in.direction, in.radiance);
+    const vec3T<F> c = shadeLight(s, in.direction, in.radiance);
+    sum += i == shadowedLight ? c * visibility : c;
   }
   return sum;
 }

@@ -90,12 +90,14 @@ struct SceneRenderSettings {
   /// flat light with the scene's first KHR_lights_punctual light when it has one (white, its
   /// color and intensity ignored; gouraud too), else with lightDir. Shadows: a shadow map of
   /// that light each frame (directional: fitted to the scene's bounds; spot: its cone; point:
-  /// a cube), sampled by phong and flat; without a scene light the lightDir light gets a
-  /// directional shadow. Auto: on when the scene has a light.
+  /// a cube), sampled by phong, flat and pbr; without a scene light the lightDir light gets a
+  /// directional shadow in phong and flat (pbr then has no punctual light to shadow). Auto:
+  /// on when the scene has a light.
   enum class Shadows { Auto, On, Off } shadows = Shadows::Auto;
   int shadowResolution = 2048;  ///< texels per side (per cube face), 1 to Texture::kMaxDimension
   int shadowPcfRadius = 1;      ///< 0 to kMaxShadowPcfRadius
-  /// Fog in the lit modes (phong, flat, gouraud), over the view-space distance.
+  /// Fog in the lit modes (phong, flat, gouraud, pbr), over the view-space distance; pbr
+  /// mixes it into the linear radiance before tone mapping.
   FogSettings fog;
 };
 

@@ -2,7 +2,9 @@
 // vertex layout (SceneVertex), so it keeps what the other scene modes do in the vertex stage
 // (skinning with up to four joints; morph targets arrive blended on the CPU) and adds what
 // PbrShader's PbrVertex lacks: vertex colors multiplying the base color. The surface, lights,
-// image-based lighting and tone mapping are the PBR module's own functions.
+// image-based lighting and tone mapping are the PBR module's own functions. Like the phong
+// mode, it takes the shadow of the scene's first light and fog; fog mixes linear radiance
+// before tone mapping (the fog color is a radiance, exposed and tone mapped with the scene).
 #pragma once
 
 #include <cstdint>
@@ -27,23 +29,14 @@ struct ScenePbrUniforms {
   PunctualLightList lights;
   ImageBasedLighting ibl;  ///< unbound: no image-based light
   ToneMapping toneMapping;
+  /// The shadow of lights.lights[shadowedLight] (directional or spot: shadow2D, point:
+  /// shadowCube); -1 and null: no shadow.
+  int shadowedLight = -1;
+  const Shadow2DUniforms* shadow2D = nullptr;
+  const ShadowCubeUniforms* shadowCube = nullptr;
+  FogSettings fog;  ///< mode None: no fog
+  mat4 view;        ///< world -> view, for the fog distance
 };
-
-/// The skin matrix of a vertex (glTF 3.7.3.3: the weighted sum of its joint matrices);
-/// identity when the draw is not skinned.
-inline mat4 sceneSkinMatrix(const ScenePbrUniforms& u, const VertexInput& in) {
-  if (!u.joints) return mat4{};
-  const vec4 j = in.attribute(5), w = in.attribute(6);
-  const float jf[4] = {j.x, j.y, j.z, j.w}, wf[4] = {w.x, w.y, w.z, w.w};
-  mat4 skin{vec4{0.0f}, vec4{0.0f}, vec4{0.0f}, vec4{0.0f}};
-  for (int k = 0; k < 4; ++k) {
-    if (wf[k] == 0.0f) continue;
-    const std::uint32_t index = static_cast<std::uint32_t>(jf[k]);
-    const mat4& m = u.joints[index < u.jointCount ? index : 0u];  // bad indices read joint 0
-    for (int c = 0; c < 4; ++c) skin.col[c] = skin.col[c] + m.col[c] * wf[k];
-  }
-  return skin;
-}
 
 template <bool Mask> struct ScenePbrShader {
   static constexpr bool mayDiscard = Mask;
@@ -58,7 +51,7 @@ template <bool Mask> struct ScenePbrShader {
   ScenePbrUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
-    const mat4 skin = sceneSkinMatrix(u, in);
+    const mat4 skin = sceneSkinMatrix(u.joints, u.jointCount, in);
     const vec4 world = u.world * (skin * vec4(in.attribute3(0), 1.0f));
     clip = u.viewProjection * world;
     const mat3 skinLinear = linearPart(skin);  // exact for rigid joints, as the other modes
@@ -87,15 +80,20 @@ template <bool Mask> struct ScenePbrShader {
     // Back faces (double-sided materials; single-sided ones are culled) shade with the
     // flipped normal and tangent frame.
     const F facing = F(in.frontFacing ? 1.0f : -1.0f);
-    vec3T<F> n = normalize(v.normal) * facing;
+    const vec3T<F> geometricNormal = normalize(v.normal) * facing;
+    s.normal = geometricNormal;
     if (m.normal.texture.valid()) {
       const vec4T<F> t(v.tangent.xyz() * facing, v.tangent.w);
-      n = perturbNormal(n, t, m.normal.sample(v.uv0, v.uv1).xyz(), m.normalScale);
+      s.normal = perturbNormal(geometricNormal, t, m.normal.sample(v.uv0, v.uv1).xyz(), m.normalScale);
     }
-    s.normal = n;
     s.view = normalize(vec3T<F>(u.cameraPosition) - v.worldPosition);
-    vec3T<F> c = s.emissive + shadePunctualLights(s, v.worldPosition, u.lights);
+    // The shadow's receiver offset follows the surface, not the normal map's bumps.
+    F visibility(1.0f);
+    if (u.shadow2D) visibility = shadowVisibility(*u.shadow2D, v.worldPosition, geometricNormal);
+    if (u.shadowCube) visibility = shadowVisibility(*u.shadowCube, v.worldPosition, geometricNormal);
+    vec3T<F> c = s.emissive + shadePunctualLights(s, v.worldPosition, u.lights, u.shadowedLight, visibility);
     if (u.ibl.valid()) c += shadeImageBasedLighting(u.ibl, s);
+    if (u.fog.mode != FogMode::None) c = applyFog(u.fog, c, detail::transformPoint(u.view, v.worldPosition).xyz());
     c = u.toneMapping.apply(c);
     if constexpr (Mask) {
       out.discard(base.w < F(m.alphaCutoff));

@@ -93,20 +93,27 @@ struct SceneVertexOut {
   vec3 worldPosition;
 };
 
+/// The skin matrix of a vertex (glTF 3.7.3.3 "Skinned Mesh Attributes": the weighted sum of
+/// its joint matrices, attributes 5 and 6); identity when the draw is not skinned (null joints).
+inline mat4 sceneSkinMatrix(const mat4* joints, std::uint32_t jointCount, const VertexInput& in) {
+  if (!joints) return mat4{};
+  const vec4 j = in.attribute(5), w = in.attribute(6);
+  const float jf[4] = {j.x, j.y, j.z, j.w}, wf[4] = {w.x, w.y, w.z, w.w};
+  mat4 skin{vec4{0.0f}, vec4{0.0f}, vec4{0.0f}, vec4{0.0f}};
+  for (int k = 0; k < 4; ++k) {
+    if (wf[k] == 0.0f) continue;
+    const std::uint32_t index = static_cast<std::uint32_t>(jf[k]);
+    const mat4& m = joints[index < jointCount ? index : 0u];  // bad indices read joint 0
+    for (int c = 0; c < 4; ++c) skin.col[c] = skin.col[c] + m.col[c] * wf[k];
+  }
+  return skin;
+}
+
 inline SceneVertexOut sceneVertex(const SceneUniforms& u, const VertexInput& in, vec4& clip) {
   vec4 p{in.attribute3(0), 1.0f};
   vec3 n = in.attribute3(1);
   if (u.joints) {
-    // glTF 3.7.3.3 "Skinned Mesh Attributes": the weighted sum of the joint matrices.
-    const vec4 j = in.attribute(5), w = in.attribute(6);
-    const float jf[4] = {j.x, j.y, j.z, j.w}, wf[4] = {w.x, w.y, w.z, w.w};
-    mat4 skin{vec4{0.0f}, vec4{0.0f}, vec4{0.0f}, vec4{0.0f}};
-    for (int k = 0; k < 4; ++k) {
-      if (wf[k] == 0.0f) continue;
-      const std::uint32_t index = static_cast<std::uint32_t>(jf[k]);
-      const mat4& m = u.joints[index < u.jointCount ? index : 0u];  // bad indices read joint 0
-      for (int c = 0; c < 4; ++c) skin.col[c] = skin.col[c] + m.col[c] * wf[k];
-    }
+    const mat4 skin = sceneSkinMatrix(u.joints, u.jointCount, in);
     p = skin * p;
     n = linearPart(skin) * n;  // exact for rigid joints; the inverse transpose differs only under shear
   }
