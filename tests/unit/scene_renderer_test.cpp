@@ -1,7 +1,8 @@
 // Tests of SceneRenderer on scenes built in code: reverse-Z against standard 24-bit depth on
 // nearly coplanar far planes, the draw order and image of coplanar transparent quads over
 // frames and camera moves, alpha mask, back-face culling, skinning and morphing against
-// the same geometry placed by a node, vertex colors, and the ids of the id mode.
+// the same geometry placed by a node, vertex colors, KHR_texture_transform in the unlit and
+// pbr modes, and the ids of the id mode.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -231,6 +232,56 @@ TEST(SceneRendererMaterials, VertexColorsMultiplyTheBaseColor) {
   SceneRenderer renderer(device, s, unlitSettings());
   renderer.renderFrame(lookAtViewCamera(cameraAt({0.0f, 0.0f, 4.0f})));
   EXPECT_EQ(pixel(renderer.color(), kSize / 2, kSize / 2), (std::array<std::uint8_t, 4>{128, 128, 0, 255}));
+}
+
+/// A square showing a 2 x 1 nearest-filtered texture, red texel left, green right, as its
+/// base color (unlit) and as its emissive map on black (pbr), under `transform`.
+scene::Scene texturedSquare(const scene::TextureTransform& transform) {
+  scene::Scene s;
+  auto image = std::make_shared<Texture>(TextureDesc{.width = 2, .height = 1});
+  const std::uint8_t texels[8] = {255, 0, 0, 255, 0, 255, 0, 255};
+  image->upload(0, 0, std::as_bytes(std::span(texels)));
+  scene::SceneTexture t;
+  t.image = image;
+  t.sampler.magFilter = t.sampler.minFilter = Filter::Nearest;
+  t.sampler.addressModeU = t.sampler.addressModeV = AddressMode::ClampToEdge;
+  s.textures.push_back(t);
+  scene::PbrMaterial m;
+  m.baseColorTexture = {0, 0, transform};
+  m.emissiveTexture = {0, 0, transform};
+  m.emissiveFactor = vec3{1.0f};
+  s.materials.push_back(m);
+  scene::Primitive p = square(2.0f, 0);
+  p.texcoords[0] = {{0.0f, 1.0f}, {1.0f, 1.0f}, {1.0f, 0.0f}, {0.0f, 0.0f}};  // v down, as glTF
+  addMeshNode(s, p);
+  return s;
+}
+
+TEST(SceneRendererMaterials, TextureTransformMovesTheTextureInUnlitAndPbr) {
+  scene::TextureTransform half;  // u' = 0.5 u: the left (red) texel across the whole square
+  half.scale = {0.5f, 1.0f};
+  scene::TextureTransform shifted;  // u' = u + 0.5: the right (green) texel across it
+  shifted.offset = {0.5f, 0.0f};
+  for (const bool pbr : {false, true}) {
+    SceneRenderSettings settings = unlitSettings();
+    settings.pbr.enabled = pbr;
+    settings.pbr.environment = nullptr;
+    settings.pbr.toneMap = ToneMapOperator::None;
+    Device device{DeviceOptions{.threads = 1}};
+    const auto colorAt = [&](const scene::TextureTransform& transform, int x) {
+      const scene::Scene s = texturedSquare(transform);
+      SceneRenderer renderer(device, s, settings);
+      renderer.renderFrame(lookAtViewCamera(cameraAt({0.0f, 0.0f, 2.0f})));
+      const auto p = pixel(renderer.color(), x, kSize / 2);
+      return std::array<int, 2>{p[0], p[1]};
+    };
+    const int left = kSize / 2 - 8, right = kSize / 2 + 8;
+    using RG = std::array<int, 2>;
+    EXPECT_EQ(colorAt({}, left), (RG{255, 0})) << "pbr " << pbr;
+    EXPECT_EQ(colorAt({}, right), (RG{0, 255})) << "pbr " << pbr;
+    EXPECT_EQ(colorAt(half, right), (RG{255, 0})) << "pbr " << pbr;
+    EXPECT_EQ(colorAt(shifted, left), (RG{0, 255})) << "pbr " << pbr;
+  }
 }
 
 /// Renders `s` and returns the image, for comparing two ways of placing the same geometry.
