@@ -10,10 +10,12 @@
 #   R=1 N=3 bench/compare_llvmpipe.sh         # smoke test
 #   SCENES="bunny layers" THREADS=2 bench/compare_llvmpipe.sh
 #
-# The helmet scene (DamagedHelmet glTF, pbr shading with the built-in sky, 1920x1080) runs with
-# softgpu alone (lpref has no PBR shader) and gets its own table with the per-stage breakdown.
+# The helmet scenes (DamagedHelmet glTF at 1920x1080: helmet in pbr shading with the built-in sky,
+# helmet_shadows in phong with its base color texture and a 2048-texel directional shadow map
+# rendered every frame) run with softgpu alone (lpref has neither a PBR shader nor shadow maps)
+# and get their own table with the per-stage breakdown.
 #
-# Environment: R, N, SCENES (bunny ogre tiny layers teapot textured helmet), THREADS ("1 2"), MODELS (the
+# Environment: R, N, SCENES (bunny ogre tiny layers teapot textured helmet helmet_shadows), THREADS ("1 2"), MODELS (the
 # shared models), LPREF_SRC, BUILD_DIR (softgpu's Release build, default build/bench-release),
 # OUT (default build/bench). Prints a Markdown table on stdout; progress goes to stderr, every
 # run's JSON line (its --stats / lpref line plus tool, scene, round, max_rss_kib) to
@@ -23,7 +25,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 R=${R:-5}
 N=${N:-20}
-SCENES=${SCENES:-"bunny ogre tiny layers teapot textured helmet"}
+SCENES=${SCENES:-"bunny ogre tiny layers teapot textured helmet helmet_shadows"}
 THREADS=${THREADS:-"1 2"}
 # shared/ sits next to the main checkout (../shared) or, from a worktree in wt/NAME, two up.
 SHARED=$ROOT/../shared
@@ -43,7 +45,7 @@ note() { echo "compare_llvmpipe.sh: $*" >&2; }
 [[ $N =~ ^[1-9][0-9]*$ ]] || die "N (timed frames per run) must be a positive integer, got '$N'"
 for t in $THREADS; do [[ $t =~ ^[1-9][0-9]*$ ]] || die "THREADS must list positive integers, got '$THREADS'"; done
 for s in $SCENES; do
-  case $s in bunny | ogre | tiny | layers | teapot | textured | helmet) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured helmet)" ;; esac
+  case $s in bunny | ogre | tiny | layers | teapot | textured | helmet) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured helmet helmet_shadows)" ;; esac
 done
 [[ -d $LPREF_SRC ]] || die "lpref sources not found at $LPREF_SRC (set LPREF_SRC)"
 command -v python3 >/dev/null || die "python3 is needed (scene generation and the table)"
@@ -94,7 +96,7 @@ fi
 # scene NAME -> OBJ, SIZE (WxH), SHADING, CLIP (1: clip-space positions, no camera), TEXTURE
 # (the texture mode's image: sampled trilinear with repeat by both, mips from each one's generator)
 scene() {
-  TEXTURE="" SOFTGPU_ONLY=0
+  TEXTURE="" SOFTGPU_ONLY=0 EXTRA=()
   case $1 in
     bunny) OBJ=$MODELS/stanford-bunny.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;
     ogre) OBJ=$MODELS/ogre.obj SIZE=1920x1080 SHADING=phong CLIP=0 ;;  # the largest mesh (124,008 triangles)
@@ -104,6 +106,8 @@ scene() {
     textured) OBJ=$MODELS/spot.obj SIZE=1920x1080 SHADING=texture CLIP=0 TEXTURE=$MODELS/spot_texture.png ;;
     # glTF, framed by softgpu itself (no lpref camera: lpref reads OBJ only)
     helmet) OBJ=$MODELS/gltf/DamagedHelmet/DamagedHelmet.gltf SIZE=1920x1080 SHADING=pbr CLIP=0 SOFTGPU_ONLY=1 ;;
+    helmet_shadows) OBJ=$MODELS/gltf/DamagedHelmet/DamagedHelmet.gltf SIZE=1920x1080 SHADING=phong CLIP=0 SOFTGPU_ONLY=1
+      EXTRA=(--shadows on) ;;
   esac
   [[ -z $TEXTURE || -f $TEXTURE ]] || die "scene $1: texture $TEXTURE not found"
   [[ -f $OBJ ]] || die "scene $1: $OBJ not found (set MODELS for the shared models)"
@@ -129,7 +133,7 @@ run_one() {
   local -a cmd cam
   if [[ $tool == softgpu ]]; then
     cmd=("$SOFTGPU" render "$OBJ" --size "$SIZE" --shading "$SHADING" --depth-test on --repeat "$N" --stats
-      --threads "$threads" -o "$OUT/img/softgpu-$name.png")
+      --threads "$threads" -o "$OUT/img/softgpu-$name.png" "${EXTRA[@]}")
     if ((CLIP)); then
       cmd+=(--clip-space)
     elif ((SOFTGPU_ONLY == 0)); then
