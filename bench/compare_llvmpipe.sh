@@ -45,7 +45,8 @@ note() { echo "compare_llvmpipe.sh: $*" >&2; }
 [[ $N =~ ^[1-9][0-9]*$ ]] || die "N (timed frames per run) must be a positive integer, got '$N'"
 for t in $THREADS; do [[ $t =~ ^[1-9][0-9]*$ ]] || die "THREADS must list positive integers, got '$THREADS'"; done
 for s in $SCENES; do
-  case $s in bunny | ogre | tiny | layers | teapot | textured | helmet) ;; *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured helmet helmet_shadows)" ;; esac
+  case $s in bunny | ogre | tiny | layers | teapot | textured | helmet | helmet_shadows) ;;
+    *) die "unknown scene '$s' (bunny ogre tiny layers teapot textured helmet helmet_shadows)" ;; esac
 done
 [[ -d $LPREF_SRC ]] || die "lpref sources not found at $LPREF_SRC (set LPREF_SRC)"
 command -v python3 >/dev/null || die "python3 is needed (scene generation and the table)"
