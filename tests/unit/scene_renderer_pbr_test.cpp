@@ -13,6 +13,7 @@
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
 #include "softgpu/render/scene_renderer.hpp"
+#include "support/small_environment.hpp"
 
 namespace softgpu::render {
 namespace {
@@ -134,13 +135,7 @@ TEST(SceneRendererPbr, VertexColorsMultiplyTheBaseColor) { expectClosedForm(true
 TEST(SceneRendererPbr, EnvironmentLightAddsToTheDirectLight) {
   const scene::Scene s = litPlane(PlaneMaterial{}, false);
   Device device{DeviceOptions{.threads = 2}};
-  EnvironmentOptions small;
-  small.specularSize = 16;
-  small.specularLevels = 3;
-  small.specularSamples = 16;
-  small.lutSize = 16;
-  small.lutSamples = 64;
-  const Environment sky = Environment::uniform(vec3(0.2f), small);
+  const Environment sky = test_support::smallUniformEnvironment(vec3(0.2f));
   SceneRenderSettings lit = pbrSettings();
   SceneRenderer direct(device, s, lit);
   lit.pbr.environment = &sky;

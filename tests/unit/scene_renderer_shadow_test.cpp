@@ -11,8 +11,8 @@
 
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
-#include "softgpu/render/environment.hpp"
 #include "softgpu/render/scene_renderer.hpp"
+#include "support/small_environment.hpp"
 
 namespace softgpu::render {
 namespace {
@@ -240,13 +240,7 @@ Image renderPbr(const scene::Scene& s, const SceneRenderSettings& settings, cons
 }
 
 TEST(ScenePbrShadows, FirstLightIsShadowedAndTheEnvironmentIsNot) {
-  EnvironmentOptions small;
-  small.specularSize = 16;
-  small.specularLevels = 3;
-  small.specularSamples = 16;
-  small.lutSize = 16;
-  small.lutSamples = 64;
-  const Environment sky = Environment::uniform(vec3(0.15f), small);
+  const Environment sky = test_support::smallUniformEnvironment(vec3(0.15f));
   scene::Scene s = groundBoxScene();
   scene::PbrMaterial matte;  // white, rough, not metal (the glTF default material is metal)
   matte.baseColorFactor = {0.8f, 0.8f, 0.8f, 1.0f};
