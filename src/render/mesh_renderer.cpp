@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "name_table.hpp"
 #include "shading/mesh_shaders.hpp"
 #include "softgpu/device.hpp"
 #include "softgpu/error.hpp"
@@ -18,7 +19,7 @@ namespace softgpu {
 
 namespace {
 
-constexpr std::array<std::pair<std::string_view, ShadingMode>, 8> kModeNames{{
+constexpr NameTable<ShadingMode, 8> kModeNames{{
     {"phong", ShadingMode::Phong},
     {"gouraud", ShadingMode::Gouraud},
     {"flat", ShadingMode::Flat},
@@ -131,17 +132,9 @@ void writeDepthPreview(const Image& depth, Image& color) {
 
 }  // namespace
 
-std::optional<ShadingMode> parseShadingMode(std::string_view name) {
-  for (const auto& [n, mode] : kModeNames)
-    if (n == name) return mode;
-  return std::nullopt;
-}
+std::optional<ShadingMode> parseShadingMode(std::string_view name) { return valueNamed(kModeNames, name); }
 
-std::string_view shadingModeName(ShadingMode mode) {
-  for (const auto& [n, m] : kModeNames)
-    if (m == mode) return n;
-  return "unknown";
-}
+std::string_view shadingModeName(ShadingMode mode) { return nameOf(kModeNames, mode); }
 
 Camera frameBounds(const Bounds& bounds) {
   const vec3 c = bounds.center();

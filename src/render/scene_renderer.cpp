@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "name_table.hpp"
 #include "scene_pbr_pipeline.hpp"
 #include "scene_pipeline.hpp"
 #include "softgpu/device.hpp"
@@ -21,23 +22,15 @@
 namespace softgpu {
 
 namespace {
-constexpr std::array<std::pair<std::string_view, DepthMode>, 2> kDepthModeNames{{
+constexpr NameTable<DepthMode, 2> kDepthModeNames{{
     {"reverse", DepthMode::Reverse},
     {"standard", DepthMode::Standard},
 }};
 }  // namespace
 
-std::optional<DepthMode> parseDepthMode(std::string_view name) {
-  for (const auto& [n, mode] : kDepthModeNames)
-    if (n == name) return mode;
-  return std::nullopt;
-}
+std::optional<DepthMode> parseDepthMode(std::string_view name) { return valueNamed(kDepthModeNames, name); }
 
-std::string_view depthModeName(DepthMode mode) {
-  for (const auto& [n, m] : kDepthModeNames)
-    if (m == mode) return n;
-  return "unknown";
-}
+std::string_view depthModeName(DepthMode mode) { return nameOf(kDepthModeNames, mode); }
 
 namespace render {
 
@@ -509,11 +502,16 @@ struct SceneRenderer::Impl {
         u.joints = d.key.skinned && d.jointCount > 0 ? flat.jointMatrices.data() + d.firstJoint : nullptr;
         u.jointCount = d.jointCount;
         pipeline.setUniforms(commands, u);
-        const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
-        commands.bindVertexBuffer(0, d.key.morphed ? morphedVertices(d) : b.vertices);
-        commands.bindIndexBuffer(b.indices, IndexType::U32);
-        commands.drawIndexed(b.indexCount);
+        drawPrimitive(d);
       }
+  }
+
+  /// Binds a draw's vertices (morphed when it is) and indices and records the draw.
+  void drawPrimitive(const DrawItem& d) {
+    const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
+    commands.bindVertexBuffer(0, d.key.morphed ? morphedVertices(d) : b.vertices);
+    commands.bindIndexBuffer(b.indices, IndexType::U32);
+    commands.drawIndexed(b.indexCount);
   }
 
   /// Blends the morph targets of a draw on the CPU into its own vertex buffer
@@ -578,10 +576,7 @@ struct SceneRenderer::Impl {
         u.alphaCutoff = m.alphaCutoff;
         u.idBase = d.firstTriangleId;
         pipeline.setUniforms(commands, u);
-        const PrimitiveBuffers& b = buffers[static_cast<std::size_t>(d.mesh)][static_cast<std::size_t>(d.primitive)];
-        commands.bindVertexBuffer(0, d.key.morphed ? morphedVertices(d) : b.vertices);
-        commands.bindIndexBuffer(b.indices, IndexType::U32);
-        commands.drawIndexed(b.indexCount);
+        drawPrimitive(d);
       }
   }
 

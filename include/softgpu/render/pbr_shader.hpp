@@ -102,6 +102,34 @@ struct PbrTransforms {
   }
 };
 
+/// The surface of a glTF material at a fragment: its textures (on uv sets 0 and 1) and factors
+/// applied, the base color times `vertexColor` (its alpha to `alpha`), normal mapped, the
+/// normal and tangent flipped on back faces (double-sided materials; single-sided ones are
+/// culled), and the view direction towards `cameraPosition`.
+template <class F>
+PbrSurface<F> materialSurface(const PbrMaterialUniforms& m, const vec3T<F>& worldPosition, const vec3T<F>& normal,
+                              const vec4T<F>& tangent, const vec2T<F>& uv0, const vec2T<F>& uv1,
+                              const vec4T<F>& vertexColor, bool frontFacing, const vec3& cameraPosition, F& alpha) {
+  const vec4T<F> base = m.baseColor.sample(uv0, uv1) * vec4T<F>(m.baseColorFactor) * vertexColor;
+  const vec4T<F> mr = m.metallicRoughness.sample(uv0, uv1);
+  PbrSurface<F> s;
+  s.baseColor = base.xyz();
+  alpha = base.w;
+  s.metallic = saturate(mr.z * F(m.metallicFactor));
+  s.roughness = saturate(mr.y * F(m.roughnessFactor));
+  s.occlusion = m.occlusion.texture.valid() ? occlusionFromTexel(m.occlusion.sample(uv0, uv1).x, m.occlusionStrength)
+                                            : F(1.0f);
+  s.emissive = m.emissiveMap.sample(uv0, uv1).xyz() * vec3T<F>(m.emissive);
+  const F facing = F(frontFacing ? 1.0f : -1.0f);
+  s.normal = normalize(normal) * facing;
+  if (m.normal.texture.valid()) {
+    const vec4T<F> t(tangent.xyz() * facing, tangent.w);
+    s.normal = perturbNormal(s.normal, t, m.normal.sample(uv0, uv1).xyz(), m.normalScale);
+  }
+  s.view = normalize(vec3T<F>(cameraPosition) - worldPosition);
+  return s;
+}
+
 /// The PBR shader. AlphaMask = true makes it a discarding shader (late depth test) for
 /// AlphaMode::Mask materials; opaque and blended materials use PbrShader.
 template <bool AlphaMask> struct PbrShaderT {
@@ -128,30 +156,11 @@ template <bool AlphaMask> struct PbrShaderT {
             vec4(linearPart(transforms.model) * t.xyz(), t.w), in.attribute2(3), in.attribute2(4)};
   }
 
-  /// The surface at a fragment: material textures and factors applied, normal mapped, the
-  /// normal flipped on back faces (double-sided materials; single-sided ones are culled).
+  /// The surface at a fragment (materialSurface).
   template <class F> PbrSurface<F> surface(const FragmentInput<F, Varyings<F>>& in, F& alpha) const {
     const Varyings<F>& v = in.varyings;
-    const PbrMaterialUniforms& m = material;
-    const vec4T<F> base = m.baseColor.sample(v.uv0, v.uv1) * vec4T<F>(m.baseColorFactor);
-    const vec4T<F> mr = m.metallicRoughness.sample(v.uv0, v.uv1);
-    PbrSurface<F> s;
-    s.baseColor = base.xyz();
-    alpha = base.w;
-    s.metallic = saturate(mr.z * F(m.metallicFactor));
-    s.roughness = saturate(mr.y * F(m.roughnessFactor));
-    s.occlusion = m.occlusion.texture.valid() ? occlusionFromTexel(m.occlusion.sample(v.uv0, v.uv1).x, m.occlusionStrength)
-                                              : F(1.0f);
-    s.emissive = m.emissiveMap.sample(v.uv0, v.uv1).xyz() * vec3T<F>(m.emissive);
-    const F facing = F(in.frontFacing ? 1.0f : -1.0f);
-    vec3T<F> n = normalize(v.normal) * facing;
-    if (m.normal.texture.valid()) {
-      const vec4T<F> t(v.tangent.xyz() * facing, v.tangent.w);
-      n = perturbNormal(n, t, m.normal.sample(v.uv0, v.uv1).xyz(), m.normalScale);
-    }
-    s.normal = n;
-    s.view = normalize(vec3T<F>(transforms.cameraPosition) - v.worldPosition);
-    return s;
+    return materialSurface(material, v.worldPosition, v.normal, v.tangent, v.uv0, v.uv1, vec4T<F>(F(1.0f)),
+                           in.frontFacing, transforms.cameraPosition, alpha);
   }
 
   /// Linear outgoing radiance at the fragment, before tone mapping.

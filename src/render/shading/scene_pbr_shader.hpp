@@ -67,26 +67,10 @@ template <bool Mask> struct ScenePbrShader {
   template <class F> void fragment(const FragmentInput<F, Varyings<F>>& in, FragmentOutput<F>& out) const {
     const Varyings<F>& v = in.varyings;
     const PbrMaterialUniforms& m = u.material;
-    const vec4T<F> base = m.baseColor.sample(v.uv0, v.uv1) * vec4T<F>(m.baseColorFactor) * v.color;
-    const vec4T<F> mr = m.metallicRoughness.sample(v.uv0, v.uv1);
-    PbrSurface<F> s;
-    s.baseColor = base.xyz();
-    s.metallic = saturate(mr.z * F(m.metallicFactor));
-    s.roughness = saturate(mr.y * F(m.roughnessFactor));
-    s.occlusion = m.occlusion.texture.valid()
-                      ? occlusionFromTexel(m.occlusion.sample(v.uv0, v.uv1).x, m.occlusionStrength)
-                      : F(1.0f);
-    s.emissive = m.emissiveMap.sample(v.uv0, v.uv1).xyz() * vec3T<F>(m.emissive);
-    // Back faces (double-sided materials; single-sided ones are culled) shade with the
-    // flipped normal and tangent frame.
-    const F facing = F(in.frontFacing ? 1.0f : -1.0f);
-    const vec3T<F> geometricNormal = normalize(v.normal) * facing;
-    s.normal = geometricNormal;
-    if (m.normal.texture.valid()) {
-      const vec4T<F> t(v.tangent.xyz() * facing, v.tangent.w);
-      s.normal = perturbNormal(geometricNormal, t, m.normal.sample(v.uv0, v.uv1).xyz(), m.normalScale);
-    }
-    s.view = normalize(vec3T<F>(u.cameraPosition) - v.worldPosition);
+    F alpha(1.0f);
+    const PbrSurface<F> s = materialSurface(m, v.worldPosition, v.normal, v.tangent, v.uv0, v.uv1, v.color,
+                                            in.frontFacing, u.cameraPosition, alpha);
+    const vec3T<F> geometricNormal = normalize(v.normal) * F(in.frontFacing ? 1.0f : -1.0f);
     // The shadow's receiver offset follows the surface, not the normal map's bumps.
     F visibility(1.0f);
     if (u.shadow2D) visibility = shadowVisibility(*u.shadow2D, v.worldPosition, geometricNormal);
@@ -96,11 +80,11 @@ template <bool Mask> struct ScenePbrShader {
     if (u.fog.mode != FogMode::None) c = applyFog(u.fog, c, detail::transformPoint(u.view, v.worldPosition).xyz());
     c = u.toneMapping.apply(c);
     if constexpr (Mask) {
-      out.discard(base.w < F(m.alphaCutoff));
+      out.discard(alpha < F(m.alphaCutoff));
       out.color[0] = {c.x, c.y, c.z, F(1.0f)};
     } else {
-      const F alpha = m.alphaMode == scene::AlphaMode::Blend ? saturate(base.w) : F(1.0f);
-      out.color[0] = {c.x, c.y, c.z, alpha};
+      const F outAlpha = m.alphaMode == scene::AlphaMode::Blend ? saturate(alpha) : F(1.0f);
+      out.color[0] = {c.x, c.y, c.z, outAlpha};
     }
   }
 };
