@@ -26,15 +26,20 @@ class Reader {
     if (n > bytes_.size() - position_) throw IoError(name_, "the Radiance HDR file ends early (truncated)");
     position_ += n;
   }
-  /// Skips one text line; returns whether it was empty. At the end of the file: false, as stb reports that.
+  /// Skips one text line; returns whether it was empty as stb_image's header parser sees it:
+  /// no characters, or a NUL first (it reads the line into a C string). At the end of the
+  /// file: atEnd, as stb reports that.
   bool skipLine(bool& atEnd) {
     std::size_t length = 0;
+    bool nulFirst = false;
     while (position_ < bytes_.size()) {
-      if (bytes_[position_++] == std::byte{'\n'}) return length == 0;
+      const std::byte c = bytes_[position_++];
+      if (c == std::byte{'\n'}) return length == 0 || nulFirst;
+      if (length == 0) nulFirst = c == std::byte{0};
       ++length;
     }
     atEnd = true;
-    return length == 0;
+    return length == 0 || nulFirst;
   }
 
  private:

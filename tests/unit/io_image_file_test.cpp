@@ -408,6 +408,17 @@ TEST_F(ImageFileTest, HdrRunLengthOfZeroIsAnError) {
   expectIoError([&] { decodeImage(hdr, "zero.hdr"); }, "zero.hdr", "run length of zero");
 }
 
+TEST_F(ImageFileTest, HdrHeaderEndedByALineStartingWithNulIsCheckedToo) {
+  // stb_image ends the header at a line whose first byte is NUL (it compares C strings), not
+  // only at an empty line; the check must find the same scan lines, or a truncated run-length
+  // scan line (EOF counts read as 0) loops forever in stb (found by fuzz_stb_image).
+  const std::string text = std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n") + '\0' + " stray\n-Y 2 +X 9\n";
+  std::vector<std::byte> hdr;
+  for (char c : text) hdr.push_back(static_cast<std::byte>(c));
+  for (int b : {2, 2, 0, 9}) hdr.push_back(static_cast<std::byte>(b));  // a scan line's start, then the end
+  expectIoError([&] { decodeImage(hdr, "nul.hdr"); }, "nul.hdr", "truncated");
+}
+
 TEST_F(ImageFileTest, JpegHuffmanTableOfMoreThan256CodesIsAnError) {
   // stb_image would write past its table; the loader's walk over the segments refuses it.
   std::vector<std::uint8_t> rgb(8 * 8 * 3, 100);
