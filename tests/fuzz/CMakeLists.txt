@@ -35,9 +35,12 @@ add_library(fuzz_loaders STATIC
   ${ROOT}/src/resources/texture.cpp
   ${ROOT}/src/resources/mip_generation.cpp
   third_party_implementations.cpp)
-# stb_image calls memcpy(NULL, src, 0) for an empty PNG chunk: undefined by the letter of the C
-# standard, harmless in practice, and not ours to fix; every other check stays on.
-set_source_files_properties(third_party_implementations.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+# Two undefined behaviours of stb_image that are not ours to fix and touch no memory, so every
+# other check stays on: memcpy(NULL, src, 0) for an empty PNG chunk, and in the JPEG bit reader
+# (stbi__grow_buffer_unsafe) `b << (24 - code_bits)` with code_bits at -8 on corrupt entropy
+# data, a shift by 32 (x86 masks the count; the decode is garbage, as the data is).
+set_source_files_properties(third_party_implementations.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-sanitize=nonnull-attribute,shift-exponent")
 target_include_directories(fuzz_loaders PUBLIC ${ROOT}/include ${ROOT}/src)
 target_compile_options(fuzz_loaders PUBLIC ${SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_loaders PUBLIC ${SANITIZERS})
