@@ -408,6 +408,24 @@ TEST_F(ImageFileTest, HdrRunLengthOfZeroIsAnError) {
   expectIoError([&] { decodeImage(hdr, "zero.hdr"); }, "zero.hdr", "run length of zero");
 }
 
+TEST_F(ImageFileTest, PngChunkClaimingMoreThanTheFileIsAnErrorNotAnAllocation) {
+  // stb_image would grow its IDAT buffer to the claimed length (here 1.6 GB) before reading
+  // (found by fuzz_stb_image under its 2 GB limit); the walk over the chunks refuses it first.
+  std::vector<std::uint8_t> rgba(4 * 4 * 4, 200);
+  std::vector<std::byte> png;
+  ASSERT_TRUE(stbi_write_png_to_func(appendTo, &png, 4, 4, 4, rgba.data(), 16));
+  EXPECT_NO_THROW(decodeImage(png, "ok.png"));
+  const std::string idat = "IDAT";
+  const auto found = std::search(png.begin(), png.end(), idat.begin(), idat.end(),
+                                 [](std::byte b, char c) { return b == static_cast<std::byte>(c); });
+  ASSERT_NE(found, png.end());
+  const std::size_t length = static_cast<std::size_t>(found - png.begin()) - 4;
+  // The big-endian length in front of the type: 0x60000000.
+  png[length] = std::byte{0x60};
+  png[length + 1] = png[length + 2] = png[length + 3] = std::byte{0};
+  expectIoError([&] { decodeImage(png, "huge.png"); }, "huge.png", "IDAT chunk");
+}
+
 TEST_F(ImageFileTest, HdrHeaderEndedByALineStartingWithNulIsCheckedToo) {
   // stb_image ends the header at a line whose first byte is NUL (it compares C strings), not
   // only at an empty line; the check must find the same scan lines, or a truncated run-length
