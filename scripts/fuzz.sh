@@ -5,10 +5,18 @@
 # did it is saved in build/fuzz/artifacts/.
 #   SOFTGPU_FUZZ_SECONDS   seconds per fuzzer (default 60)
 #   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
+#   SOFTGPU_FUZZ_SEED      libFuzzer's random seed (default 1; "random" for a new one each run)
+# With a fixed seed every run of a build explores the same inputs in the same order from the
+# same seed corpus (new inputs go to a fresh directory per run), so CI is reproducible: a
+# shorter or slower run explores a prefix of a longer one. Exploring further is a developer's
+# run: SOFTGPU_FUZZ_SEED=random SOFTGPU_FUZZ_SECONDS=600 scripts/fuzz.sh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/fuzz"
 seconds=${SOFTGPU_FUZZ_SECONDS:-60}
+seed=${SOFTGPU_FUZZ_SEED:-1}
+[[ $seed == random ]] && seed=0  # libFuzzer: 0 picks a seed
+[[ $seed =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SOFTGPU_FUZZ_SEED must be a number or 'random', got '$seed'" >&2; exit 2; }
 targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf})
 
 # clang and its libFuzzer runtime, only for this script (the main build uses g++).
@@ -24,10 +32,13 @@ trap 'rm -rf "$TMPDIR"' EXIT
 
 failed=()
 for target in "${targets[@]}"; do
-  echo "== $target for ${seconds}s"
+  echo "== $target for ${seconds}s (seed $seed)"
+  # New inputs go to a directory of this run (the first one given); the seeds stay as generated.
+  found="$TMPDIR/found-$target"
+  mkdir -p "$found"
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb: the loaders bound their memory well below.
-  if ! "$build/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" 2> "$build/$target.log"; then
+  if ! "$build/$target" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+       -artifact_prefix="$build/artifacts/$target-" "$found" "$build/corpus/$target" 2> "$build/$target.log"; then
     failed+=("$target")
     tail -n 40 "$build/$target.log"
   else
