@@ -70,11 +70,13 @@ template <bool Mask> struct ScenePbrShader {
     F alpha(1.0f);
     const PbrSurface<F> s = materialSurface(m, v.worldPosition, v.normal, v.tangent, v.uv0, v.uv1, v.color,
                                             in.frontFacing, u.cameraPosition, alpha);
-    const vec3T<F> geometricNormal = normalize(v.normal) * F(in.frontFacing ? 1.0f : -1.0f);
-    // The shadow's receiver offset follows the surface, not the normal map's bumps.
     F visibility(1.0f);
-    if (u.shadow2D) visibility = shadowVisibility(*u.shadow2D, v.worldPosition, geometricNormal);
-    if (u.shadowCube) visibility = shadowVisibility(*u.shadowCube, v.worldPosition, geometricNormal);
+    if (u.shadow2D || u.shadowCube) {
+      // The shadow's receiver offset follows the surface, not the normal map's bumps.
+      const vec3T<F> geometricNormal = normalize(v.normal) * F(in.frontFacing ? 1.0f : -1.0f);
+      visibility = u.shadow2D ? shadowVisibility(*u.shadow2D, v.worldPosition, geometricNormal)
+                              : shadowVisibility(*u.shadowCube, v.worldPosition, geometricNormal);
+    }
     vec3T<F> c = s.emissive + shadePunctualLights(s, v.worldPosition, u.lights, u.shadowedLight, visibility);
     if (u.ibl.valid()) c += shadeImageBasedLighting(u.ibl, s);
     if (u.fog.mode != FogMode::None) c = applyFog(u.fog, c, detail::transformPoint(u.view, v.worldPosition).xyz());
