@@ -7,6 +7,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "softgpu/detail/huge_page_allocator.hpp"
+
 namespace softgpu {
 
 class Buffer {
@@ -31,7 +33,7 @@ class Buffer {
   void write(std::size_t offset, std::span<const std::byte> bytes);
 
  private:
-  std::vector<std::byte> data_;
+  std::vector<std::byte, detail::HugePageAllocator<std::byte>> data_;
 };
 
 }  // namespace softgpu

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "softgpu/detail/huge_page_allocator.hpp"
 #include "softgpu/format.hpp"
 #include "softgpu/multisample.hpp"
 
@@ -48,6 +49,15 @@ class Image {
   /// `stencil`, keeping depth. Other formats throw ApiError.
   void clearStencil(std::uint32_t stencil);
 
+  /// Lets this image stand for a window of a larger one whose pixel (x0, y0) it stores first:
+  /// texel(), readColor() and the other per-pixel calls then take the larger image's
+  /// coordinates, and the whole-image clears and readbacks cover the window. The backend's
+  /// tile memory holds each attachment's tile this way; (0, 0), the default, is a plain image.
+  void setOrigin(int x0, int y0) {
+    originX_ = x0;
+    originY_ = y0;
+  }
+
   /// Readback helpers (row 0 = top), of one sample.
   vec4 readColor(int x, int y, int sample = 0) const;
   /// Integer (UINT) formats: the stored integers (missing channels 0, alpha 1); ApiError otherwise.
@@ -66,16 +76,18 @@ class Image {
 
  private:
   std::size_t offset(int x, int y, int sample) const {
-    return (static_cast<std::size_t>(sample) * height_ + y) * pitch_ + x * texelSize_;
+    return (static_cast<std::size_t>(sample) * height_ + static_cast<std::size_t>(y - originY_)) * pitch_ +
+           static_cast<std::size_t>(x - originX_) * texelSize_;
   }
   void requireSample(const char* what, int sample) const;
 
   Format format_ = Format::RGBA8_UNORM;
   int width_ = 0, height_ = 0, samples_ = 1;
+  int originX_ = 0, originY_ = 0;
   std::size_t texelSize_ = 4, pitch_ = 0;
   // One row more than the texels: the backend reads whole 2x2 quads, whose far row or column
   // may lie one past the edge (those lanes are masked, never written).
-  std::vector<std::byte> data_;
+  std::vector<std::byte, detail::HugePageAllocator<std::byte>> data_;
 };
 
 }  // namespace softgpu

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "softgpu/detail/huge_page_allocator.hpp"
 #include "softgpu/format.hpp"
 #include "softgpu/image.hpp"
 #include "softgpu/math/vec.hpp"
@@ -124,7 +125,7 @@ class Texture {
   std::vector<std::size_t> levelOffset_;   // bytes, per level
   std::vector<std::size_t> sliceStride_;   // bytes, per level
   TextureLevelTable table_;
-  std::vector<std::byte> data_;
+  std::vector<std::byte, detail::HugePageAllocator<std::byte>> data_;
 };
 
 }  // namespace softgpu

@@ -41,7 +41,7 @@ void Image::clearDepth(float depth) {
   if (!isDepthFormat(format_)) throw ApiError("clearDepth: " + std::string(formatName(format_)) + " is not a depth format");
   for (int s = 0; s < samples_; ++s)
     for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) encodeDepth(format_, depth, texel(x, y, s));
+      for (int x = 0; x < width_; ++x) encodeDepth(format_, depth, texel(originX_ + x, originY_ + y, s));
 }
 
 namespace {
@@ -54,7 +54,8 @@ void Image::clearStencil(std::uint32_t stencil) {
   requireStencil(format_, "clearStencil");
   for (int s = 0; s < samples_; ++s)
     for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) encodeStencil(format_, static_cast<std::uint8_t>(stencil), texel(x, y, s));
+      for (int x = 0; x < width_; ++x)
+        encodeStencil(format_, static_cast<std::uint8_t>(stencil), texel(originX_ + x, originY_ + y, s));
 }
 
 std::uint8_t Image::readStencil(int x, int y) const {
@@ -67,7 +68,7 @@ std::vector<std::uint8_t> Image::readStencils() const {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_);
   std::size_t i = 0;
   for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) out[i++] = decodeStencil(format_, texel(x, y));
+    for (int x = 0; x < width_; ++x) out[i++] = decodeStencil(format_, texel(originX_ + x, originY_ + y));
   return out;
 }
 
@@ -88,13 +89,13 @@ std::vector<std::uint8_t> Image::readRGBA8(int sample) const {
   requireSample("readRGBA8", sample);
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 4);
   if (format_ == Format::RGBA8_UNORM || format_ == Format::RGBA8_SRGB) {
-    std::memcpy(out.data(), texel(0, 0, sample), out.size());
+    std::memcpy(out.data(), texel(originX_, originY_, sample), out.size());
     return out;
   }
   std::size_t i = 0;
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
-      const vec4 c = readColor(x, y, sample);
+      const vec4 c = readColor(originX_ + x, originY_ + y, sample);
       if (formatClass(format_) == FormatClass::Srgb) {
         for (int ch = 0; ch < 4; ++ch)
           out[i++] = ch < 3 && ch < channelCount(format_) ? detail::linearToSrgb8(c[ch])
@@ -114,7 +115,7 @@ std::vector<float> Image::readFloats(int sample) const {
   std::vector<float> out(static_cast<std::size_t>(width_) * height_);
   std::size_t i = 0;
   for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) out[i++] = readColor(x, y, sample).x;
+    for (int x = 0; x < width_; ++x) out[i++] = readColor(originX_ + x, originY_ + y, sample).x;
   return out;
 }
 

@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "softgpu/detail/huge_page_allocator.hpp"
+
 namespace softgpu::detail {
 
 class FrameArena {
@@ -30,7 +32,7 @@ class FrameArena {
     while (true) {
       if (current_ == blocks_.size()) {
         const std::size_t blockSize = std::max(blockSize_, size + alignment);
-        blocks_.push_back(Block{std::make_unique<std::byte[]>(blockSize), blockSize});
+        blocks_.push_back(Block{static_cast<std::byte*>(allocateLargeBlock(blockSize)), blockSize});
       }
       Block& b = blocks_[current_];
       const auto base = reinterpret_cast<std::uintptr_t>(b.memory.get());
@@ -61,8 +63,14 @@ class FrameArena {
 
  private:
   std::size_t blockSize_;
+  /// Blocks of 2 MiB or more are huge-page backed (huge_page_allocator.hpp).
   struct Block {
-    std::unique_ptr<std::byte[]> memory;
+    struct Free {
+      std::size_t size;
+      void operator()(std::byte* p) const noexcept { freeLargeBlock(p, size); }
+    };
+    Block(std::byte* p, std::size_t bytes) : memory(p, Free{bytes}), size(bytes) {}
+    std::unique_ptr<std::byte[], Free> memory;
     std::size_t size;
   };
   std::vector<Block> blocks_;

@@ -25,6 +25,7 @@ add_library(fuzz_loaders STATIC
   ${IO_SOURCES}
   ${ROOT}/src/resources/format.cpp
   ${ROOT}/src/resources/image.cpp
+  ${ROOT}/src/resources/huge_page_allocator.cpp
   ${ROOT}/src/scene/mesh.cpp
   ${ROOT}/src/scene/obj_loader.cpp
   ${ROOT}/src/scene/mtl_loader.cpp

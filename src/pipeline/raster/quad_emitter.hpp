@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "hierarchical_depth.hpp"
+#include "tile_memory.hpp"
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/fragment_kernel.hpp"
 #include "visibility_buffer.hpp"
@@ -20,6 +21,7 @@ inline constexpr int kBlockSize = 8;
 
 /// What the tile backend keeps for a tile across its primitives.
 struct TileState {
+  TileMemory memory;
   HierarchicalDepth hiZ;
   VisibilityBuffer visibility;
   bool hiddenSurfaceRemoval = true;

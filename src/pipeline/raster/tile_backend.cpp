@@ -2,63 +2,20 @@
 #include "tile_backend.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "rasterizers.hpp"
 
 namespace softgpu::detail {
 
-namespace {
-
-void clearRect(Image& image, const Rect& r, const vec4& value) {
-  const std::size_t bpp = bytesPerTexel(image.format());
-  std::byte texel[16];
-  encodeColor(image.format(), value, texel);
-  // Fill the first row texel by texel, then copy that row: one memcpy per row (of every
-  // sample plane).
-  std::byte* first = image.texel(r.x, r.y);
-  for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
-  for (int s = 0; s < image.samples(); ++s)
-    for (int y = r.y; y < r.y + r.height; ++y)
-      if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
-}
-
-/// Clears the depth and/or stencil aspect of a depth attachment's rectangle (Vulkan clears
-/// each aspect by its own load op, so one may be cleared while the other is loaded).
-void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear) {
-  const Format f = image.format();
-  const bool depth = clear.depth.has_value(), stencil = clear.stencil.has_value() && hasStencil(f);
-  if (!depth && !stencil) return;
-  const float depthValue = clear.depth.value_or(0.0f);
-  const auto stencilValue = static_cast<std::uint8_t>(clear.stencil.value_or(0));
-  if (depth && (stencil || !hasStencil(f))) {  // whole texels: one memcpy per row
-    std::byte texel[16]{};
-    encodeDepth(f, depthValue, texel);
-    encodeStencil(f, stencilValue, texel);
-    const std::size_t bpp = bytesPerTexel(f);
-    std::byte* first = image.texel(r.x, r.y);
-    for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
-    for (int s = 0; s < image.samples(); ++s)  // every sample plane
-      for (int y = r.y; y < r.y + r.height; ++y)
-        if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
-    return;
-  }
-  for (int s = 0; s < image.samples(); ++s)
-    for (int y = r.y; y < r.y + r.height; ++y)
-      for (int x = r.x; x < r.x + r.width; ++x) {
-        if (depth) encodeDepth(f, depthValue, image.texel(x, y, s));
-        if (stencil) encodeStencil(f, stencilValue, image.texel(x, y, s));
-      }
-}
-
-}  // namespace
-
-void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
+void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, const ClearValues& clear,
                 std::span<FragmentCounters> countersByDraw, TileState& state) {
   const Rect rect = bins.tileRect(tile);
-  for (int a = 0; a < attachments.colorCount; ++a)
-    if (clear.color[a] && attachments.color[a]) clearRect(*attachments.color[a], rect, *clear.color[a]);
-  if (attachments.depth) clearDepthStencilRect(*attachments.depth, rect, clear);
+  // A tile that the pass neither clears nor draws to keeps its texels: nothing to load or store.
+  const bool clears = clear.depth || clear.stencil ||
+                      std::any_of(clear.color.begin(), clear.color.begin() + target.colorCount,
+                                  [](const auto& c) { return c.has_value(); });
+  if (!clears && bins.empty(tile)) return;
+  const AttachmentSet& attachments = state.memory.begin(target, rect, bins.tileSize(), clear);
   // Hi-Z keeps per-pixel depth ranges: off for multisampled targets.
   state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth);
   state.visibility.begin(rect);
@@ -80,6 +37,7 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments
     }
   });
   state.visibility.resolve(attachments, countersByDraw);
+  state.memory.end();
 }
 
 }  // namespace softgpu::detail

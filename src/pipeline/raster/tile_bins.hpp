@@ -27,6 +27,12 @@ class TileBins {
   void insert(int chunk, const RasterPrimitive* primitive);
 
   int tileCount() const { return tilesX_ * tilesY_; }
+  /// Whether no primitive touches the tile.
+  bool empty(int tile) const {
+    for (int c = 0; c < chunksUsed_; ++c)
+      if (!chunks_[c][tile].empty()) return false;
+    return true;
+  }
   int tileSize() const { return tileSize_; }
   /// Pixel rectangle of a tile, clipped to the target.
   Rect tileRect(int tile) const;
