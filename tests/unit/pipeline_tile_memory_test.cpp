@@ -3,9 +3,9 @@
 // writes the tile back once; on attachments large enough to be written back with streaming
 // stores (>= 4 MiB) and on small ones, with partial edge tiles, loaded texels survive where
 // nothing is drawn, cleared ones are cleared everywhere, drawn ones hold the draw, for color
-// and depth. Setup records of big draws, written with streaming stores, give the image that
-// the same triangles in small draws give. Image windows (setOrigin), and the huge-page
-// storage of large images and buffers.
+// and depth. A big draw (frontend chunks of another size) gives the image that the same
+// triangles in small draws give. Image windows (setOrigin), and the huge-page storage of
+// large images and buffers.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -109,7 +109,7 @@ TEST_P(TileMemorySizes, ClearsReachEveryTexelAndDrawsLandOnThem) {
 // Both leave partial tiles at the right and bottom.
 INSTANTIATE_TEST_SUITE_P(Sizes, TileMemorySizes, ::testing::Values(std::pair{1201, 901}, std::pair{201, 131}));
 
-TEST(StreamingSetupRecords, ABigDrawRendersAsTheSameTrianglesInSmallDraws) {
+TEST(DrawSplitting, ABigDrawRendersAsTheSameTrianglesInSmallDraws) {
   constexpr int kW = 320, kH = 200, kTriangles = 24000, kDraws = 6;  // 4,000 per small draw
   Rng rng(77);
   std::vector<Vertex> vertices;

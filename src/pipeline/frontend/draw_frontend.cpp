@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "clipping.hpp"
-#include "runtime/streaming_copy.hpp"
 #include "primitive_assembly.hpp"
 #include "primitive_setup.hpp"
 
@@ -218,10 +217,6 @@ std::uint32_t primitivesPerChunk(std::uint32_t primitives, int workers) {
   return std::clamp(balanced, kMinPrimitivesPerChunk, kMaxPrimitivesPerChunk);
 }
 
-/// Draws of at least this many primitives write their setup records with streaming stores:
-/// some 4 MiB of records and more, which the caches do not keep until the backend reads them.
-constexpr std::uint64_t kStreamingPrimitives = 16384;
-
 /// The viewports a draw's primitives select from, each with its scissor and clip planes.
 struct ViewportSet {
   int count = 1;
@@ -281,12 +276,11 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
 /// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
-  /// `streams`: write the records with streaming stores (big draws).
   PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk,
-                     PipelineStatistics& stats, bool streams)
+                     PipelineStatistics& stats)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), stats_(stats), floats_(in.draw->kernels->varyingFloats),
-        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports), streams_(streams) {
+        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
   }
@@ -464,27 +458,21 @@ class PrimitiveProcessor {
     return finishPrimitive(result, prim);
   }
 
-  /// Setup writes a primitive and its attributes into the stage (in L1); a kept one is then
-  /// copied to the chunk's arena in one piece (finishPrimitive).
   RasterPrimitive* beginPrimitive() {
-    RasterPrimitive* prim = new (stage_.bytes) RasterPrimitive;
-    attributes_ = reinterpret_cast<float*>(stage_.bytes + sizeof(RasterPrimitive));
+    mark_ = arena_.mark();
+    RasterPrimitive* prim = new (arena_.allocate<RasterPrimitive>()) RasterPrimitive;
+    attributes_ = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
     return prim;
   }
 
-  /// Bins a primitive that setup kept; returns whether it was kept. The record and its
-  /// attributes take whole cache lines of the arena, written with streaming stores for big
-  /// draws: their records outgrow the caches before the backend reads them, and a regular
-  /// store would first read each fresh line from memory.
+  /// Bins a primitive that setup kept, or frees it; returns whether it was kept.
   bool finishPrimitive(SetupResult result, RasterPrimitive* prim) {
-    if (result == SetupResult::Culled) return false;
+    if (result == SetupResult::Culled) {
+      arena_.rollback(mark_);
+      return false;
+    }
     ++stats_.primitivesRasterized;
-    const std::size_t bytes = (sizeof(RasterPrimitive) + 3 * sizeof(float) * floats_ + 63) & ~std::size_t{63};
-    auto* record = static_cast<std::byte*>(arena_.allocateBytes(bytes, 64));
-    prim->attributes = reinterpret_cast<const float*>(record + sizeof(RasterPrimitive));
-    if (streams_) streamingCopy(record, stage_.bytes, bytes);
-    else std::memcpy(record, stage_.bytes, bytes);
-    bins_.insert(chunk_, std::launder(reinterpret_cast<RasterPrimitive*>(record)));
+    bins_.insert(chunk_, prim);
     return true;
   }
 
@@ -505,12 +493,8 @@ class PrimitiveProcessor {
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
   std::uint32_t activePlanes_ = ~0u;  ///< clip planes in use (depth clamp drops near and far)
+  FrameArena::Mark mark_{};
   float* attributes_ = nullptr;
-  bool streams_;
-  /// A primitive record and its 3 x N attribute floats, contiguous, padded to whole lines.
-  struct alignas(64) Stage {
-    std::byte bytes[(sizeof(RasterPrimitive) + 3 * sizeof(float) * kMaxVaryingFloats + 63) & ~std::size_t{63}];
-  } stage_;
 };
 
 /// The runs the draw assembles: one, or those between restart indices.
@@ -550,7 +534,6 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
   const std::uint32_t perChunk = primitivesPerChunk(primitives, target.pool.size());
   const int chunks = static_cast<int>((primitives + perChunk - 1) / perChunk);
-  const bool streams = std::uint64_t{primitives} * d.instanceCount >= kStreamingPrimitives;
   PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunks, 1));
 
   // Triangles of viewport 0 prepare their vertices once (with viewport indices written by the
@@ -573,7 +556,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
     const int firstChunk = target.bins.addChunks(chunks);
     std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
     target.pool.parallelFor(chunks, [&](int chunk, int) {
-      PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk], streams);
+      PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
       const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
       const std::uint32_t begin = chunk * perChunk;
       const std::uint32_t end = std::min(primitives, begin + perChunk);
@@ -593,7 +576,6 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
                       break;
                   }
                 });
-      if (streams) finishStreamingStores();
     });
     for (int c = 0; c < chunks; ++c) stats += chunkStats[c];
   }
