@@ -190,6 +190,9 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
   const Image* first = pass.target.colorCount > 0 ? pass.target.color[0] : pass.target.depth;
   attachments.samples = first->samples();
   attachments.height = first->height();
+  // Every worker's tile images exist before the tiles are shared out, whichever worker gets
+  // which tiles (a frame allocates nothing once the formats have been seen).
+  for (TileState& state : tileStateByWorker_) state.memory.prepare(attachments, bins_.tileSize());
   pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
     renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker], tileStateByWorker_[worker]);
   });

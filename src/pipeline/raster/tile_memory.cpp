@@ -86,15 +86,22 @@ Image& TileMemory::acquire(const Image& attachment, int tileSize, std::uint64_t&
   return *pool_.back();
 }
 
+void TileMemory::prepare(const AttachmentSet& target, int tileSize) {
+  // A pass takes at most kMaxColorAttachments + 1 images, so 64 bits of `taken` always cover
+  // the images it could need; a pool grown past them by many formats starts over.
+  if (pool_.size() > 64 - (kMaxColorAttachments + 1)) pool_.clear();
+  std::uint64_t taken = 0;
+  for (int a = 0; a < target.colorCount; ++a)
+    if (target.color[a]) acquire(*target.color[a], tileSize, taken);
+  if (target.depth) acquire(*target.depth, tileSize, taken);
+}
+
 const AttachmentSet& TileMemory::begin(const AttachmentSet& target, const Rect& tile, int tileSize,
                                        const ClearValues& clear) {
   target_ = target;
   tile_ = target;
   rect_ = tile;
   tile_.height = tileSize;  // the rows of one sample plane of a tile image
-  // A pass takes at most kMaxColorAttachments + 1 images, so 64 bits of `taken` always cover
-  // the images it could need; a pool grown past them by many formats starts over.
-  if (pool_.size() > 64 - (kMaxColorAttachments + 1)) pool_.clear();
   std::uint64_t taken = 0;
   for (int a = 0; a < target.colorCount; ++a) {
     if (!target.color[a]) continue;

@@ -19,6 +19,8 @@ namespace softgpu::detail {
 
 class TileMemory {
  public:
+  /// Makes the tile images of a pass's attachments, before its tiles begin.
+  void prepare(const AttachmentSet& target, int tileSize);
   /// Loads `tile` of the target's attachments into tile memory: aspects the pass clears are
   /// cleared there, the others copied in. Returns the attachments the tile's kernels use,
   /// addressed in the target's pixel coordinates.
