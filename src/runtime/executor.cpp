@@ -66,6 +66,10 @@ Executor::Executor(int threads, int tileSize, bool hiddenSurfaceRemoval)
 }
 
 namespace {
+/// Setup records a pass may hold before the frontend flushes the bins mid-pass (BinFlusher):
+/// 936k tiny triangles take some 230 MB of records, which would otherwise all be resident.
+constexpr std::uint64_t kRecordBudget = std::uint64_t{64} << 20;
+
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -116,11 +120,15 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       validateTarget(begin->target, width, height, samples);
       pass = begin;
       bins_.configure(width, height, tileSize_);
+      pass_ = pass;
+      drawStatistics_ = &drawStatistics;
+      passFlushed_ = false;
     } else if (std::holds_alternative<command::EndRendering>(c)) {
       const Clock::time_point start = Clock::now();
-      runBackend(*pass, drawStatistics);
+      renderBins();
+      arena_.reset();
       timings.backendMs += millisecondsSince(start);
-      pass = nullptr;
+      pass = pass_ = nullptr;
     } else if (const auto* resolve = std::get_if<command::ResolveImage>(&c)) {
       const Clock::time_point start = Clock::now();
       resolveImage(*resolve, pool_);
@@ -142,20 +150,24 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
       DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass, dynamicStencilReference);
       input.params = *draw;
-      FrontendTarget target{arena_, bins_, pool_, width, height};
+      FrontendTarget target{arena_, bins_, pool_, width, height, this, kRecordBudget};
       const Clock::time_point start = Clock::now();
+      flushMs_ = 0.0;
       runDrawFrontend(input, target, drawStatistics[drawIndex]);
-      timings.frontendMs += millisecondsSince(start);
+      timings.frontendMs += millisecondsSince(start) - flushMs_;
+      timings.backendMs += flushMs_;
       ++drawIndex;
     } else if (const auto* indirect = std::get_if<command::DrawIndirect>(&c)) {
       DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass, dynamicStencilReference);
-      FrontendTarget target{arena_, bins_, pool_, width, height};
+      FrontendTarget target{arena_, bins_, pool_, width, height, this, kRecordBudget};
       const Clock::time_point start = Clock::now();
+      flushMs_ = 0.0;
       for (std::uint32_t k = 0; k < indirect->drawCount; ++k) {
         input.params = readIndirectDraw(*indirect, k);
         runDrawFrontend(input, target, drawStatistics[drawIndex]);
       }
-      timings.frontendMs += millisecondsSince(start);
+      timings.frontendMs += millisecondsSince(start) - flushMs_;
+      timings.backendMs += flushMs_;
       ++drawIndex;
     }
   }
@@ -182,7 +194,19 @@ DrawInput Executor::drawInput(const PipelineBase& pipeline, const void* uniforms
   return input;
 }
 
-void Executor::runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics) {
+void Executor::flushBins() {
+  const Clock::time_point start = Clock::now();
+  renderBins();
+  bins_.reset();
+  passFlushed_ = true;
+  flushMs_ += millisecondsSince(start);
+}
+
+void Executor::renderBins() {
+  const command::BeginRendering& pass = *pass_;
+  std::vector<PipelineStatistics>& drawStatistics = *drawStatistics_;
+  // After a flush the attachments hold the pass so far: every aspect is loaded.
+  const ClearValues clear = passFlushed_ ? ClearValues{} : pass.clear;
   AttachmentSet attachments;
   attachments.color = pass.target.color;
   attachments.colorCount = pass.target.colorCount;
@@ -194,7 +218,7 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
   // which tiles (a frame allocates nothing once the formats have been seen).
   for (TileState& state : tileStateByWorker_) state.memory.prepare(attachments, bins_.tileSize());
   pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
-    renderTile(bins_, tile, attachments, pass.clear, countersByWorker_[worker], tileStateByWorker_[worker]);
+    renderTile(bins_, tile, attachments, clear, countersByWorker_[worker], tileStateByWorker_[worker]);
   });
   for (auto& counters : countersByWorker_) {
     for (std::size_t d = 0; d < counters.size(); ++d) {
@@ -204,7 +228,6 @@ void Executor::runBackend(const command::BeginRendering& pass, std::vector<Pipel
       counters[d] = {};
     }
   }
-  arena_.reset();
 }
 
 }  // namespace softgpu::detail

@@ -16,7 +16,7 @@
 
 namespace softgpu::detail {
 
-class Executor {
+class Executor : private BinFlusher {
  public:
   Executor(int threads, int tileSize, bool hiddenSurfaceRemoval);
   /// Executes the commands; drawStatistics gets one entry per draw.
@@ -28,7 +28,11 @@ class Executor {
   DrawInput drawInput(const PipelineBase& pipeline, const void* uniforms, std::uint32_t drawIndex,
                       const std::array<VertexStream, kMaxVertexBindings>& streams, const IndexSource& indices,
                       const command::BeginRendering& pass, const std::uint32_t (&dynamicStencilReference)[2]);
-  void runBackend(const command::BeginRendering& pass, std::vector<PipelineStatistics>& drawStatistics);
+  /// Renders every tile of the current pass with what the bins hold (the pass's clears the
+  /// first time, loads after a flush) and adds the fragment counts to the statistics.
+  void renderBins();
+  /// Mid-pass: renders and empties the bins (BinFlusher).
+  void flushBins() override;
 
   ThreadPool pool_;
   int tileSize_;
@@ -36,6 +40,11 @@ class Executor {
   TileBins bins_;
   std::vector<std::vector<FragmentCounters>> countersByWorker_;
   std::vector<TileState> tileStateByWorker_;
+  // The pass being executed, for renderBins.
+  const command::BeginRendering* pass_ = nullptr;
+  std::vector<PipelineStatistics>* drawStatistics_ = nullptr;
+  bool passFlushed_ = false;  ///< the bins were rendered before: later renders load, not clear
+  double flushMs_ = 0.0;      ///< backend time spent in flushes (inside frontend calls)
 };
 
 }  // namespace softgpu::detail

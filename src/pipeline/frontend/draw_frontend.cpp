@@ -209,8 +209,13 @@ constexpr std::uint32_t kVerticesPerTask = 2048;
 constexpr std::uint32_t kMinPrimitivesPerChunk = 2048;
 constexpr std::uint32_t kMaxPrimitivesPerChunk = 16384;
 
-/// Primitives per chunk of a draw: every chunk has a bin per tile that the backend walks,
-/// so draws of many primitives take bigger chunks (at least 8 per worker still balance the
+/// Primitives per group: a draw's primitives are set up and binned a group at a time, and
+/// the bins may be flushed between groups (BinFlusher). Groups do not depend on the thread
+/// count, so neither do the flushes nor the statistics they affect.
+constexpr std::uint32_t kPrimitivesPerGroup = 1u << 17;
+
+/// Primitives per chunk of a group: every chunk has a bin per tile that the backend walks,
+/// so groups of many primitives take bigger chunks (at least 8 per worker still balance the
 /// load). The chunking never changes the order in which a tile sees its primitives.
 std::uint32_t primitivesPerChunk(std::uint32_t primitives, int workers) {
   const std::uint32_t balanced = primitives / (8u * static_cast<std::uint32_t>(std::max(workers, 1)));
@@ -532,9 +537,12 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   stats.verticesIn += std::uint64_t(d.count) * d.instanceCount;
   stats.primitivesIn += std::uint64_t(primitives) * d.instanceCount;
   const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
-  const std::uint32_t perChunk = primitivesPerChunk(primitives, target.pool.size());
-  const int chunks = static_cast<int>((primitives + perChunk - 1) / perChunk);
-  PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunks, 1));
+  const std::uint32_t groupPrimitives = std::min(primitives, kPrimitivesPerGroup);
+  const std::uint32_t perChunk = primitivesPerChunk(groupPrimitives, target.pool.size());
+  const int chunksPerGroup = static_cast<int>((groupPrimitives + perChunk - 1) / perChunk);
+  PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunksPerGroup, 1));
+  // What one binned primitive takes of the chunk arenas: its record and 3 x N attributes.
+  const std::uint64_t recordBytes = sizeof(RasterPrimitive) + 3 * sizeof(float) * in.draw->kernels->varyingFloats;
 
   // Triangles of viewport 0 prepare their vertices once (with viewport indices written by the
   // shader, each triangle's viewport is known only at assembly).
@@ -553,31 +561,41 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
     });
     stats.vertexShaderInvocations += slots.uniqueCount;
 
-    const int firstChunk = target.bins.addChunks(chunks);
-    std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
-    target.pool.parallelFor(chunks, [&](int chunk, int) {
-      PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
-      const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
-      const std::uint32_t begin = chunk * perChunk;
-      const std::uint32_t end = std::min(primitives, begin + perChunk);
-      visitRuns(state.topology, runs, runCount, begin, end,
-                [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-                  switch (verticesPerPrimitive(state.topology)) {
-                    case 1: processor.point(id, vertex(i0)); break;
-                    case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-                    default:
-                      if (prep) {
-                        const std::uint32_t s0 = slots.slotOf[i0], s1 = slots.slotOf[i1], s2 = slots.slotOf[i2];
-                        processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
-                                           prep[s0], prep[s1], prep[s2]);
-                      } else {
-                        processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
-                      }
-                      break;
-                  }
-                });
-    });
-    for (int c = 0; c < chunks; ++c) stats += chunkStats[c];
+    for (std::uint32_t group = 0; group < primitives; group += kPrimitivesPerGroup) {
+      const std::uint32_t groupEnd = std::min(primitives, group + kPrimitivesPerGroup);
+      const int chunks = static_cast<int>((groupEnd - group + perChunk - 1) / perChunk);
+      const int firstChunk = target.bins.addChunks(chunks);
+      std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
+      target.pool.parallelFor(chunks, [&](int chunk, int) {
+        PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
+        const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
+        const std::uint32_t begin = group + chunk * perChunk;
+        const std::uint32_t end = std::min(groupEnd, begin + perChunk);
+        visitRuns(state.topology, runs, runCount, begin, end,
+                  [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+                    switch (verticesPerPrimitive(state.topology)) {
+                      case 1: processor.point(id, vertex(i0)); break;
+                      case 2: processor.line(id, vertex(i0), vertex(i1)); break;
+                      default:
+                        if (prep) {
+                          const std::uint32_t s0 = slots.slotOf[i0], s1 = slots.slotOf[i1], s2 = slots.slotOf[i2];
+                          processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
+                                             prep[s0], prep[s1], prep[s2]);
+                        } else {
+                          processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
+                        }
+                        break;
+                    }
+                  });
+      });
+      std::uint64_t binned = 0;
+      for (int c = 0; c < chunks; ++c) {
+        stats += chunkStats[c];
+        binned += chunkStats[c].primitivesRasterized;
+      }
+      if (target.flusher && target.bins.addRecordBytes(binned * recordBytes) > target.recordBudget)
+        target.flusher->flushBins();
+    }
   }
 }
 

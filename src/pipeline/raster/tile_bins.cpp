@@ -8,6 +8,7 @@ namespace softgpu::detail {
 
 void TileBins::configure(int width, int height, int tileSize) {
   chunksUsed_ = 0;  // addChunks empties each chunk's bins and arena before it is used again
+  recordBytes_ = 0;
   width_ = width;
   height_ = height;
   tileSize_ = tileSize;

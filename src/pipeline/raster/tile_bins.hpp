@@ -17,8 +17,14 @@ namespace softgpu::detail {
 
 class TileBins {
  public:
-  /// Sets the grid for a target size and forgets the chunks (their memory is kept for reuse).
+  /// Sets the grid for a target size and forgets the chunks (their memory is kept for reuse)
+  /// and the record bytes counted.
   void configure(int width, int height, int tileSize);
+  /// Forgets the chunks and the record bytes counted, keeping the grid.
+  void reset() {
+    chunksUsed_ = 0;
+    recordBytes_ = 0;
+  }
   /// Reserves `count` new chunks after those already used in this pass; returns the first.
   int addChunks(int count);
   /// Storage for the primitives of a chunk, reset with the bins.
@@ -27,6 +33,8 @@ class TileBins {
   void insert(int chunk, const RasterPrimitive* primitive);
 
   int tileCount() const { return tilesX_ * tilesY_; }
+  /// Counts `bytes` more of setup records in the bins; returns the count since configure().
+  std::uint64_t addRecordBytes(std::uint64_t bytes) { return recordBytes_ += bytes; }
   /// Whether no primitive touches the tile.
   bool empty(int tile) const {
     for (int c = 0; c < chunksUsed_; ++c)
@@ -81,6 +89,7 @@ class TileBins {
   int width_ = 0, height_ = 0, tileSize_ = 64, tileShift_ = 6;
   int tilesX_ = 0, tilesY_ = 0;
   int chunksUsed_ = 0;
+  std::uint64_t recordBytes_ = 0;
   std::vector<std::vector<Bin>> chunks_;  // [chunk][tile]
   std::vector<std::unique_ptr<FrameArena>> arenas_;                      // [chunk]
 };
