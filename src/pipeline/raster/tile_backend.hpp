@@ -1,6 +1,7 @@
-// The backend of one tile: clear, then every binned primitive in submission order
-// rasterized into quads and shaded. One worker owns a tile, so no pixel is touched twice
-// at once and the result is the same for any number of workers.
+// The backend of one tile: the pass's load ops into the worker's tile memory, every binned
+// primitive in submission order rasterized into quads and shaded there, then the tile
+// written back. One worker owns a tile, so no pixel is touched twice at once and the result
+// is the same for any number of workers.
 #pragma once
 
 #include <span>
@@ -12,9 +13,9 @@
 
 namespace softgpu::detail {
 
-/// `countersByDraw` is indexed by DrawContext::drawIndex; `state` is the worker's, reused
-/// from tile to tile.
-void renderTile(const TileBins& bins, int tile, const AttachmentSet& attachments, const ClearValues& clear,
+/// `target`: the pass's attachments; `countersByDraw` is indexed by DrawContext::drawIndex;
+/// `state` is the worker's, reused from tile to tile (its tile memory prepared for `target`).
+void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, const ClearValues& clear,
                 std::span<FragmentCounters> countersByDraw, TileState& state);
 
 }  // namespace softgpu::detail
