@@ -106,7 +106,6 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
   drawStatistics.assign(commands.drawCount(), PipelineStatistics{});
   for (auto& counters : countersByWorker_) counters.assign(commands.drawCount(), FragmentCounters{});
 
-  const command::BeginRendering* pass = nullptr;
   const PipelineBase* pipeline = nullptr;
   const void* uniforms = nullptr;
   std::array<VertexStream, kMaxVertexBindings> streams{};
@@ -114,13 +113,21 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
   int width = 0, height = 0, samples = 1;
   std::uint32_t drawIndex = 0;
   std::uint32_t dynamicStencilReference[2] = {0, 0};  // front, back
+  // A draw's frontend, timed without the bin flushes it triggers (those are backend work).
+  const auto runFrontend = [&](const auto& run) {
+    FrontendTarget target{arena_, bins_, pool_, width, height, this, kRecordBudget};
+    const Clock::time_point start = Clock::now();
+    flushMs_ = 0.0;
+    run(target);
+    timings.frontendMs += millisecondsSince(start) - flushMs_;
+    timings.backendMs += flushMs_;
+  };
 
   for (const Command& c : commands.commands()) {
     if (const auto* begin = std::get_if<command::BeginRendering>(&c)) {
       validateTarget(begin->target, width, height, samples);
-      pass = begin;
       bins_.configure(width, height, tileSize_);
-      pass_ = pass;
+      pass_ = begin;
       drawStatistics_ = &drawStatistics;
       passFlushed_ = false;
     } else if (std::holds_alternative<command::EndRendering>(c)) {
@@ -128,7 +135,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       renderBins();
       arena_.reset();
       timings.backendMs += millisecondsSince(start);
-      pass = pass_ = nullptr;
+      pass_ = nullptr;
     } else if (const auto* resolve = std::get_if<command::ResolveImage>(&c)) {
       const Clock::time_point start = Clock::now();
       resolveImage(*resolve, pool_);
@@ -148,26 +155,18 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       if (static_cast<int>(ref->faces) & static_cast<int>(StencilFace::Front)) dynamicStencilReference[0] = ref->reference;
       if (static_cast<int>(ref->faces) & static_cast<int>(StencilFace::Back)) dynamicStencilReference[1] = ref->reference;
     } else if (const auto* draw = std::get_if<command::Draw>(&c)) {
-      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass, dynamicStencilReference);
+      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass_, dynamicStencilReference);
       input.params = *draw;
-      FrontendTarget target{arena_, bins_, pool_, width, height, this, kRecordBudget};
-      const Clock::time_point start = Clock::now();
-      flushMs_ = 0.0;
-      runDrawFrontend(input, target, drawStatistics[drawIndex]);
-      timings.frontendMs += millisecondsSince(start) - flushMs_;
-      timings.backendMs += flushMs_;
+      runFrontend([&](FrontendTarget& target) { runDrawFrontend(input, target, drawStatistics[drawIndex]); });
       ++drawIndex;
     } else if (const auto* indirect = std::get_if<command::DrawIndirect>(&c)) {
-      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass, dynamicStencilReference);
-      FrontendTarget target{arena_, bins_, pool_, width, height, this, kRecordBudget};
-      const Clock::time_point start = Clock::now();
-      flushMs_ = 0.0;
-      for (std::uint32_t k = 0; k < indirect->drawCount; ++k) {
-        input.params = readIndirectDraw(*indirect, k);
-        runDrawFrontend(input, target, drawStatistics[drawIndex]);
-      }
-      timings.frontendMs += millisecondsSince(start) - flushMs_;
-      timings.backendMs += flushMs_;
+      DrawInput input = drawInput(*pipeline, uniforms, drawIndex, streams, indices, *pass_, dynamicStencilReference);
+      runFrontend([&](FrontendTarget& target) {
+        for (std::uint32_t k = 0; k < indirect->drawCount; ++k) {
+          input.params = readIndirectDraw(*indirect, k);
+          runDrawFrontend(input, target, drawStatistics[drawIndex]);
+        }
+      });
       ++drawIndex;
     }
   }

@@ -7,8 +7,7 @@
 namespace softgpu::detail {
 
 void TileBins::configure(int width, int height, int tileSize) {
-  chunksUsed_ = 0;  // addChunks empties each chunk's bins and arena before it is used again
-  recordBytes_ = 0;
+  reset();  // addChunks empties each chunk's bins and arena before it is used again
   width_ = width;
   height_ = height;
   tileSize_ = tileSize;

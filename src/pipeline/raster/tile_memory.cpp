@@ -24,17 +24,21 @@ void copyRect(const Image& from, Image& to, const Rect& r, bool streaming) {
     }
 }
 
-void clearRect(Image& image, const Rect& r, const vec4& value) {
-  const std::size_t bpp = bytesPerTexel(image.format());
-  std::byte texel[16];
-  encodeColor(image.format(), value, texel);
-  // Fill the first row texel by texel, then copy that row: one memcpy per row (of every
-  // sample plane).
+/// Sets every texel of rectangle r (every sample plane) to the encoded `texel`: the first row
+/// texel by texel, then one memcpy of that row per row.
+void fillRect(Image& image, const Rect& r, const std::byte* texel) {
+  const std::size_t bpp = image.texelSize();
   std::byte* first = image.texel(r.x, r.y);
   for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
   for (int s = 0; s < image.samples(); ++s)
     for (int y = r.y; y < r.y + r.height; ++y)
       if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
+}
+
+void clearRect(Image& image, const Rect& r, const vec4& value) {
+  std::byte texel[16];
+  encodeColor(image.format(), value, texel);
+  fillRect(image, r, texel);
 }
 
 /// Clears the depth and/or stencil aspect of a depth attachment's rectangle (Vulkan clears
@@ -45,16 +49,11 @@ void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear
   if (!depth && !stencil) return;
   const float depthValue = clear.depth.value_or(0.0f);
   const auto stencilValue = static_cast<std::uint8_t>(clear.stencil.value_or(0));
-  if (depth && (stencil || !hasStencil(f))) {  // whole texels: one memcpy per row
+  if (depth && (stencil || !hasStencil(f))) {  // whole texels
     std::byte texel[16]{};
     encodeDepth(f, depthValue, texel);
     encodeStencil(f, stencilValue, texel);
-    const std::size_t bpp = bytesPerTexel(f);
-    std::byte* first = image.texel(r.x, r.y);
-    for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
-    for (int s = 0; s < image.samples(); ++s)  // every sample plane
-      for (int y = r.y; y < r.y + r.height; ++y)
-        if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
+    fillRect(image, r, texel);
     return;
   }
   for (int s = 0; s < image.samples(); ++s)
