@@ -25,9 +25,11 @@ find_package(TinyGLTF REQUIRED)
 find_library(SOFTGPU_STB_LIBRARY stb REQUIRED)
 add_library(stb UNKNOWN IMPORTED)
 set_target_properties(stb PROPERTIES IMPORTED_LOCATION "${SOFTGPU_STB_LIBRARY}")
-# Image files: OpenEXR (the format's reference library) reads and writes EXR, libpng writes PNG.
+# Image files: OpenEXR (the format's reference library) reads and writes EXR, libpng writes PNG,
+# libjpeg-turbo reads JPEG.
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 # --- the library ------------------------------------------------------------------------
 file(GLOB_RECURSE SOFTGPU_SOURCES CONFIGURE_DEPENDS src/*.cpp)
@@ -39,7 +41,7 @@ target_include_directories(softgpu
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(softgpu PUBLIC cxx_std_20)
 target_link_libraries(softgpu PUBLIC Threads::Threads PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF stb
-                                             OpenEXR::OpenEXR PNG::PNG)
+                                             OpenEXR::OpenEXR PNG::PNG JPEG::JPEG)
 softgpu_apply_options(softgpu)
 
 # --- the command-line program -----------------------------------------------------------

@@ -20,7 +20,7 @@ seed=${SOFTGPU_FUZZ_SEED:-1}
 targets=(${SOFTGPU_FUZZ_TARGETS:-fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf})
 
 # clang and its libFuzzer runtime, only for this script (the main build uses g++).
-"$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libstb-dev libtinyobjloader-dev libtinygltf-dev cmake
+"$root/scripts/install-deps.sh" clang-14 libclang-rt-14-dev libopenexr-dev libpng-dev libjpeg62-turbo-dev libstb-dev libtinyobjloader-dev libtinygltf-dev cmake
 
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds

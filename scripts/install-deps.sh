@@ -3,7 +3,7 @@
 # are fast and need no network). With arguments, those packages instead (scripts/fuzz.sh).
 set -euo pipefail
 packages=(cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libstb-dev
-          libcli11-dev libosmesa6-dev libopenexr-dev libpng-dev)
+          libcli11-dev libosmesa6-dev libopenexr-dev libpng-dev libjpeg62-turbo-dev)
 (($#)) && packages=("$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -8,8 +8,8 @@ include(GoogleTest)
 # Unit and property tests of every stage, through the public API where possible.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp support/*.cpp)
 add_executable(softgpu_tests ${UNIT_TEST_SOURCES})
-# stb_image_write makes the image files the loader tests read.
-target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main stb)
+# stb_image_write makes the image files the loader tests read, libjpeg the JPEG files.
+target_link_libraries(softgpu_tests PRIVATE softgpu GTest::gtest_main stb JPEG::JPEG)
 target_include_directories(softgpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(softgpu_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The project's model collection (../shared/models next to the checkout, or next to the

@@ -12,6 +12,7 @@
 
 #include "exr_codec.hpp"
 #include "image_format_detection.hpp"
+#include "jpeg_decoder.hpp"
 #include "png_encoder.hpp"
 #include "softgpu/io/atomic_file.hpp"
 #include "stb_image_decoder.hpp"
@@ -79,6 +80,7 @@ Image decodeImage(std::span<const std::byte> bytes, const fs::path& name, const 
     throw IoError(name, "not an image file of a supported format (PNG, JPEG, TGA, BMP, Radiance HDR, OpenEXR)");
   }
   if (*detected.format == ImageFileFormat::Exr) return io::decodeExr(bytes, name, options);
+  if (*detected.format == ImageFileFormat::Jpeg) return io::decodeJpeg(bytes, name, options);
   return io::decodeWithStb(bytes, *detected.format, name, options);
 }
 

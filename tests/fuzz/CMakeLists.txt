@@ -2,7 +2,8 @@
 # clang 14 and -fsanitize=fuzzer,address,undefined. A project of its own (cmake -S tests/fuzz):
 # it compiles just the loader sources, and compiles stb_image and tinyobjloader from their
 # headers with the same instrumentation, so that coverage guides the fuzzer inside them too.
-# OpenEXR is the system library, uninstrumented: crashes in it are caught, coverage is ours.
+# OpenEXR and libjpeg-turbo are the system libraries, uninstrumented: crashes in them are
+# caught, coverage is ours.
 cmake_minimum_required(VERSION 3.25)
 project(softgpu_fuzz LANGUAGES CXX)
 
@@ -15,6 +16,7 @@ endif()
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 # tinygltf is Debian's shared library, uninstrumented like OpenEXR (its JSON parser is inside).
 find_package(TinyGLTF REQUIRED)
 
@@ -36,16 +38,14 @@ add_library(fuzz_loaders STATIC
   ${ROOT}/src/resources/texture.cpp
   ${ROOT}/src/resources/mip_generation.cpp
   third_party_implementations.cpp)
-# Two undefined behaviours of stb_image that are not ours to fix and touch no memory, so every
-# other check stays on: memcpy(NULL, src, 0) for an empty PNG chunk, and in the JPEG bit reader
-# (stbi__grow_buffer_unsafe) `b << (24 - code_bits)` with code_bits at -8 on corrupt entropy
-# data, a shift by 32 (x86 masks the count; the decode is garbage, as the data is).
+# An undefined behaviour of stb_image that is not ours to fix and touches no memory, so every
+# other check stays on: memcpy(NULL, src, 0) for an empty PNG chunk.
 set_source_files_properties(third_party_implementations.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-sanitize=nonnull-attribute,shift-exponent")
+                            "-fno-sanitize=nonnull-attribute")
 target_include_directories(fuzz_loaders PUBLIC ${ROOT}/include ${ROOT}/src)
 target_compile_options(fuzz_loaders PUBLIC ${SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_loaders PUBLIC ${SANITIZERS})
-target_link_libraries(fuzz_loaders PUBLIC OpenEXR::OpenEXR PNG::PNG TinyGLTF::TinyGLTF)
+target_link_libraries(fuzz_loaders PUBLIC OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TinyGLTF::TinyGLTF)
 
 foreach(target fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
   add_executable(${target} ${target}.cpp)

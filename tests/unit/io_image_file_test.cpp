@@ -437,20 +437,6 @@ TEST_F(ImageFileTest, HdrHeaderEndedByALineStartingWithNulIsCheckedToo) {
   expectIoError([&] { decodeImage(hdr, "nul.hdr"); }, "nul.hdr", "truncated");
 }
 
-TEST_F(ImageFileTest, JpegHuffmanTableOfMoreThan256CodesIsAnError) {
-  // stb_image would write past its table; the loader's walk over the segments refuses it.
-  std::vector<std::uint8_t> rgb(8 * 8 * 3, 100);
-  std::vector<std::byte> jpeg;
-  ASSERT_TRUE(stbi_write_jpg_to_func(appendTo, &jpeg, 8, 8, 3, rgb.data(), 90));
-  EXPECT_NO_THROW(decodeImage(jpeg, "ok.jpg"));
-  const std::byte dht[2] = {std::byte{0xFF}, std::byte{0xC4}};
-  const auto found = std::search(jpeg.begin(), jpeg.end(), std::begin(dht), std::end(dht));
-  ASSERT_NE(found, jpeg.end());
-  const std::size_t counts = static_cast<std::size_t>(found - jpeg.begin()) + 5;  // marker, length, class/id
-  for (int i = 0; i < 16; ++i) jpeg[counts + i] = std::byte{200};  // 3200 codes
-  expectIoError([&] { decodeImage(jpeg, "dht.jpg"); }, "dht.jpg", "Huffman table of 3200 codes");
-}
-
 TEST_F(ImageFileTest, ExrAttributeLargerThanTheFileIsRefused) {
   // OpenEXR would allocate the size an attribute states before reading it.
   std::vector<std::byte> exr = encodeImage(floatPattern(2, 2), ImageOutputFormat::Exr, "x.exr");
