@@ -115,6 +115,9 @@ struct VertexData {
   std::vector<vec3> normals;
   std::vector<vec2> texcoords;
   std::vector<std::size_t> faceLines;  ///< line number of each `f` line, in order
+  /// Where in the text each `vw` line (tinyobjloader's skin weights extension) starts.
+  std::vector<std::size_t> skinWeightLines;
+  std::size_t firstSkinWeightLine = 0;
   // Materials: `mtllib` lines (line number, arguments), the distinct `usemtl` names, and for
   // each face the index of its name (or Mesh::kDefaultMaterial before any usemtl).
   std::vector<std::pair<std::size_t, std::string>> materialLibraries;
@@ -173,6 +176,9 @@ VertexData scanVertexData(std::string_view text, const ErrorReporter& error) {
                                          std::to_string(kMaxFaceCorners) + " are supported (tinyobjloader)");
       data.faceLines.push_back(lineNumber);
       data.faceMaterialNames.push_back(currentMaterial);
+    } else if (keyword("vw")) {
+      if (data.skinWeightLines.empty()) data.firstSkinWeightLine = lineNumber;
+      data.skinWeightLines.push_back(static_cast<std::size_t>(line.data() - text.data()));
     } else if (keyword("mtllib")) {
       data.materialLibraries.emplace_back(lineNumber, trimmed(line.substr(6)));
     } else if (keyword("usemtl") || trimmed(line) == "usemtl") {
@@ -363,6 +369,15 @@ Mesh loadObjText(std::string& text, const ErrorReporter& error, const fs::path& 
   VertexData data = scanVertexData(text, error);
   std::vector<Material> mtlMaterials;
   resolveMaterials(data, path, mtlMaterials, warnings);
+
+  // Skin weights are not OBJ and softgpu takes none from it; tinyobjloader would convert each
+  // joint id to int unchecked (undefined for 1e10, found by fuzz_obj_mtl), so it reads them
+  // as comments.
+  for (const std::size_t start : data.skinWeightLines) text[start] = '#';
+  if (!data.skinWeightLines.empty())
+    warnings.push_back(path.string() + ": line " + std::to_string(data.firstSkinWeightLine) + ": " +
+                       std::to_string(data.skinWeightLines.size()) +
+                       " `vw` lines (skin weights, a tinyobjloader extension) are ignored");
 
   TextStreambuf buffer(text);
   std::istream stream(&buffer);

@@ -170,6 +170,16 @@ TEST(SceneObj, WindowsLineEndingsLoadTheSame) {
   EXPECT_EQ(mesh.positions[3], vec4(0, 1, 0, 0.5f));
 }
 
+TEST(SceneObj, SkinWeightLinesAreIgnoredWithAWarning) {
+  // tinyobjloader's `vw` extension; its parser would convert the joint id 1e10 to int unchecked.
+  std::vector<std::string> warnings;
+  const fs::path path = writeFile("vw.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 0 1e10 0.5\n\t vw 1 3 0.5\nf 1 2 3\n");
+  const Mesh mesh = loadObj(path, warnings);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], path.string() + ": line 4: 2 `vw` lines (skin weights, a tinyobjloader extension) are ignored");
+}
+
 TEST(SceneObj, SpotLoadsWithItsTriangleCountAndFrame) {
   const Mesh mesh = loadObj(fs::path(SOFTGPU_TEST_DATA) / "spot.obj");
   EXPECT_EQ(mesh.triangleCount(), 5856u);  // what `lpref camera --obj spot.obj` reports
