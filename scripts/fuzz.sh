@@ -6,10 +6,10 @@
 #   SOFTGPU_FUZZ_SECONDS   seconds per fuzzer (default 60)
 #   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
 #   SOFTGPU_FUZZ_SEED      libFuzzer's random seed (default 1; "random" for a new one each run)
-# With a fixed seed every run of a build explores the same inputs in the same order from the
-# same seed corpus (new inputs go to a fresh directory per run), so CI is reproducible: a
-# shorter or slower run explores a prefix of a longer one. Exploring further is a developer's
-# run: SOFTGPU_FUZZ_SEED=random SOFTGPU_FUZZ_SECONDS=600 scripts/fuzz.sh.
+# A fixed seed fixes libFuzzer's choices from the same seed corpus (new inputs go to a fresh
+# directory per run), but not where a time-bounded run gets: runs of one build on two machines
+# have diverged. Looking further before CI does is a developer's run:
+# SOFTGPU_FUZZ_SEED=random SOFTGPU_FUZZ_SECONDS=600 scripts/fuzz.sh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/fuzz"
