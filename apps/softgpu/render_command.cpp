@@ -336,6 +336,7 @@ int runRender(const RenderOptions& o) {
 
   const Mesh mesh = loadModel(o.model);
   MeshRenderSettings settings = o.settings;
+  settings.keepDepth = !o.depthOut.empty();  // nothing else reads it
   const bool usesTexture = settings.shading == ShadingMode::Texture || settings.shading == ShadingMode::Phong ||
                            settings.shading == ShadingMode::Flat || settings.shading == ShadingMode::Gouraud;
   const bool hasTexcoords = mesh.texcoords.size() == mesh.positions.size();

@@ -333,6 +333,7 @@ int runSceneRender(const RenderOptions& o) {
   settings.shading = o.settings.shading;
   settings.depthMode = o.depthMode.value_or(DepthMode::Reverse);
   settings.samples = o.settings.samples;
+  settings.keepDepth = !o.depthOut.empty();  // nothing else reads it
   settings.background = o.settings.background;
   settings.lightDir = o.settings.lightDir;
   settings.pbr.enabled = pbr;

@@ -41,6 +41,18 @@ struct ClearValues {
   std::optional<std::uint32_t> stencil;
 };
 
+/// Whether an attachment's contents are kept when rendering ends (VkAttachmentStoreOp).
+/// DontCare says the pass's results in it are not needed afterwards, like a depth buffer that
+/// only served the depth test: its contents are then undefined (softgpu skips writing its
+/// tiles back, which saves a frame's worth of memory traffic, but may have written part of it).
+enum class StoreOp : std::uint8_t { Store, DontCare };
+
+/// The store op of each attachment of a pass; the depth one covers depth and stencil.
+struct StoreOps {
+  std::array<StoreOp, kMaxColorAttachments> color{};
+  StoreOp depth = StoreOp::Store;
+};
+
 /// Which faces' state a dynamic stencil command sets (VkStencilFaceFlags).
 enum class StencilFace : std::uint8_t { Front = 1, Back = 2, FrontAndBack = 3 };
 
@@ -48,6 +60,7 @@ namespace command {
 struct BeginRendering {
   RenderTarget target;
   ClearValues clear;
+  StoreOps store;
 };
 struct EndRendering {};
 struct BindPipeline {
@@ -130,7 +143,9 @@ using Command = std::variant<command::BeginRendering, command::EndRendering, com
 
 class CommandBuffer {
  public:
-  void beginRendering(const RenderTarget& target, const ClearValues& clear = {});
+  /// Attachments with a clear value are cleared, the others loaded; `store` says which keep
+  /// what the pass renders (all of them by default).
+  void beginRendering(const RenderTarget& target, const ClearValues& clear = {}, const StoreOps& store = {});
   void endRendering();
   void bindPipeline(const PipelineBase& pipeline);
   /// Replaces the bound pipeline's uniforms (its shader object) for the draws that follow.

@@ -283,9 +283,12 @@ struct MeshRenderer::Impl {
     clear.depth = 1.0f;
     commands.reset();
     const bool multisampled = settings.samples > 1;
+    const bool keepDepth = settings.keepDepth || settings.shading == ShadingMode::Depth;
+    StoreOps store;
+    store.depth = keepDepth ? StoreOp::Store : StoreOp::DontCare;
     commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
                                          : RenderTarget::of(&color, &depth),
-                            clear);
+                            clear, store);
     for (const MaterialDraw& draw : draws) {
       draw.draw->record(commands, draw.uniforms);
       commands.bindVertexBuffer(0, vertexBuffer);
@@ -295,7 +298,7 @@ struct MeshRenderer::Impl {
     commands.endRendering();
     if (multisampled) {
       commands.resolveImage(multisampleColor, color, ResolveMode::Average);
-      commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
+      if (keepDepth) commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
     }
     const Fence fence = device.queue().submit(commands);
     fence.wait();

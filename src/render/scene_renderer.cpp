@@ -600,15 +600,18 @@ struct SceneRenderer::Impl {
     }
     const SceneUniforms u = settings.pbr.enabled ? SceneUniforms{} : frameUniforms(camera, viewProjection, pose);
     const bool multisampled = settings.samples > 1;
+    const bool keepDepth = settings.keepDepth || (!settings.pbr.enabled && settings.shading == ShadingMode::Depth);
+    StoreOps store;
+    store.depth = keepDepth ? StoreOp::Store : StoreOp::DontCare;
     commands.beginRendering(multisampled ? RenderTarget::of(&multisampleColor, &multisampleDepth)
                                          : RenderTarget::of(&color, &depth),
-                            clear);
+                            clear, store);
     if (settings.pbr.enabled) recordPbrDraws(pbrUniforms);
     else recordDraws(camera, u);
     commands.endRendering();
     if (multisampled) {
       commands.resolveImage(multisampleColor, color, ResolveMode::Average);
-      commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
+      if (keepDepth) commands.resolveImage(multisampleDepth, depth, ResolveMode::Average);
     }
     const Fence fence = device.queue().submit(commands);
     fence.wait();

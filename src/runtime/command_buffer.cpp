@@ -6,13 +6,13 @@
 
 namespace softgpu {
 
-void CommandBuffer::beginRendering(const RenderTarget& target, const ClearValues& clear) {
+void CommandBuffer::beginRendering(const RenderTarget& target, const ClearValues& clear, const StoreOps& store) {
   if (inRendering_) throw ApiError("beginRendering: rendering has already begun (missing endRendering)");
   inRendering_ = true;
   renderSamples_ = target.depth ? target.depth->samples() : 1;
   for (int i = 0; i < target.colorCount && i < kMaxColorAttachments; ++i)
     if (target.color[i]) renderSamples_ = target.color[i]->samples();
-  commands_.push_back(command::BeginRendering{target, clear});
+  commands_.push_back(command::BeginRendering{target, clear, store});
 }
 
 void CommandBuffer::endRendering() {

@@ -132,7 +132,7 @@ void Executor::execute(const CommandBuffer& commands, std::vector<PipelineStatis
       passFlushed_ = false;
     } else if (std::holds_alternative<command::EndRendering>(c)) {
       const Clock::time_point start = Clock::now();
-      renderBins();
+      renderBins(true);
       arena_.reset();
       timings.backendMs += millisecondsSince(start);
       pass_ = nullptr;
@@ -195,17 +195,18 @@ DrawInput Executor::drawInput(const PipelineBase& pipeline, const void* uniforms
 
 void Executor::flushBins() {
   const Clock::time_point start = Clock::now();
-  renderBins();
+  renderBins(false);
   bins_.reset();
   passFlushed_ = true;
   flushMs_ += millisecondsSince(start);
 }
 
-void Executor::renderBins() {
+void Executor::renderBins(bool passEnds) {
   const command::BeginRendering& pass = *pass_;
   std::vector<PipelineStatistics>& drawStatistics = *drawStatistics_;
   // After a flush the attachments hold the pass so far: every aspect is loaded.
   const ClearValues clear = passFlushed_ ? ClearValues{} : pass.clear;
+  const StoreOps store = passEnds ? pass.store : StoreOps{};
   AttachmentSet attachments;
   attachments.color = pass.target.color;
   attachments.colorCount = pass.target.colorCount;
@@ -217,7 +218,7 @@ void Executor::renderBins() {
   // which tiles (a frame allocates nothing once the formats have been seen).
   for (TileState& state : tileStateByWorker_) state.memory.prepare(attachments, bins_.tileSize());
   pool_.parallelFor(bins_.tileCount(), [&](int tile, int worker) {
-    renderTile(bins_, tile, attachments, clear, countersByWorker_[worker], tileStateByWorker_[worker]);
+    renderTile(bins_, tile, attachments, clear, store, countersByWorker_[worker], tileStateByWorker_[worker]);
   });
   for (auto& counters : countersByWorker_) {
     for (std::size_t d = 0; d < counters.size(); ++d) {

@@ -30,7 +30,9 @@ class Executor : private BinFlusher {
                       const command::BeginRendering& pass, const std::uint32_t (&dynamicStencilReference)[2]);
   /// Renders every tile of the current pass with what the bins hold (the pass's clears the
   /// first time, loads after a flush) and adds the fragment counts to the statistics.
-  void renderBins();
+  /// `passEnds`: the pass's last rendering, which applies its store ops (an earlier flush
+  /// stores everything, as the rest of the pass loads it back).
+  void renderBins(bool passEnds);
   /// Mid-pass: renders and empties the bins (BinFlusher).
   void flushBins() override;
 

@@ -2,7 +2,8 @@
 // records outgrow the budget (64 MiB), the frontend has the tiles rendered with what is binned
 // and goes on with empty bins. Through the public API: a draw big enough to flush mid-pass
 // gives the image and depth of the same triangles drawn in two passes (the second loading
-// what the first left, neither flushing), and the same with 1 and 3 threads.
+// what the first left, neither flushing), and the same with 1 and 3 threads; with the depth
+// store op DontCare the flush still stores depth, which the rest of the pass tests against.
 #include <gtest/gtest.h>
 
 #include "support/pipeline_test_util.hpp"
@@ -35,8 +36,10 @@ struct Images {
   std::uint64_t rasterized = 0;
 };
 
-/// The triangles in `passes` passes of one draw each (the first clears, the others load).
-Images render(Device& device, const std::vector<Vertex>& vertices, int passes) {
+/// The triangles in `passes` passes of one draw each (the first clears, the others load); the
+/// last pass stores depth by `lastDepthStore`.
+Images render(Device& device, const std::vector<Vertex>& vertices, int passes,
+              StoreOp lastDepthStore = StoreOp::Store) {
   PipelineState state = standardState();
   state.depth = {true, true, CompareOp::LessOrEqual};
   const Pipeline<AttributeShader> pipeline = device.createPipeline<AttributeShader>(state);
@@ -50,7 +53,9 @@ Images render(Device& device, const std::vector<Vertex>& vertices, int passes) {
       clear.color[0] = vec4{0.0f, 0.0f, 0.0f, 1.0f};
       clear.depth = 1.0f;
     }
-    cb.beginRendering(RenderTarget::of(&color, &depth), clear);
+    StoreOps store;
+    if (p == passes - 1) store.depth = lastDepthStore;
+    cb.beginRendering(RenderTarget::of(&color, &depth), clear, store);
     cb.bindPipeline(pipeline);
     cb.bindVertexBuffer(0, buffer);
     cb.draw(perPass, 1, p * perPass);
@@ -76,6 +81,7 @@ TEST(BinFlush, AFlushedPassEqualsTheSameTrianglesInTwoPasses) {
   EXPECT_TRUE(flushed.depth == twoPasses.depth) << "depth differs";
   EXPECT_TRUE(flushed.color == flushedThreads.color) << "color differs between 1 and 3 threads";
   EXPECT_TRUE(flushed.depth == flushedThreads.depth) << "depth differs between 1 and 3 threads";
+  EXPECT_TRUE(render(one, vertices, 1, StoreOp::DontCare).color == flushed.color) << "color differs without depth store";
 }
 
 }  // namespace

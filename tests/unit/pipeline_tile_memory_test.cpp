@@ -4,8 +4,9 @@
 // stores (>= 4 MiB) and on small ones, with partial edge tiles, loaded texels survive where
 // nothing is drawn, cleared ones are cleared everywhere, drawn ones hold the draw, for color
 // and depth. A big draw (frontend chunks of another size) gives the image that the same
-// triangles in small draws give. Image windows (setOrigin), and the huge-page storage of
-// large images and buffers.
+// triangles in small draws give. Store ops: a DontCare attachment is not written back while
+// the others are. Image windows (setOrigin), and the huge-page storage of large images and
+// buffers.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -48,7 +49,8 @@ struct RedShader {
 };
 
 /// One pass with a pixel-aligned rectangle (two triangles) drawn over [x0, x1) x [y0, y1).
-void drawRectangle(Image& color, Image& depth, const ClearValues& clear, int x0, int y0, int x1, int y1) {
+void drawRectangle(Image& color, Image& depth, const ClearValues& clear, int x0, int y0, int x1, int y1,
+                   const StoreOps& store = {}) {
   const int w = color.width(), h = color.height();
   const WindowTriangle t[2] = {{{dvec2{double(x0), double(y0)}, dvec2{double(x1), double(y0)}, dvec2{double(x1), double(y1)}}},
                                {{dvec2{double(x0), double(y0)}, dvec2{double(x1), double(y1)}, dvec2{double(x0), double(y1)}}}};
@@ -58,7 +60,7 @@ void drawRectangle(Image& color, Image& depth, const ClearValues& clear, int x0,
   const Pipeline<RedShader> pipeline = sharedDevice().createPipeline<RedShader>(state);
   const Buffer buffer = Buffer::fromVector(vertices);
   CommandBuffer cb;
-  cb.beginRendering(RenderTarget::of(&color, &depth), clear);
+  cb.beginRendering(RenderTarget::of(&color, &depth), clear, store);
   cb.bindPipeline(pipeline);
   cb.bindVertexBuffer(0, buffer);
   cb.draw(static_cast<std::uint32_t>(vertices.size()));
@@ -102,6 +104,36 @@ TEST_P(TileMemorySizes, ClearsReachEveryTexelAndDrawsLandOnThem) {
       const bool drawn = inside(x, y, 10, 20, 30, 40);
       ASSERT_EQ(texelWord(color, x, y), drawn ? red : blue) << x << ", " << y;
       ASSERT_EQ(depth.readDepth(x, y), drawn ? 0.25f : 1.0f) << x << ", " << y;
+    }
+}
+
+TEST_P(TileMemorySizes, DontCareAttachmentsAreNotWrittenBack) {
+  const auto [w, h] = GetParam();
+  Image color(Format::RGBA8_UNORM, w, h), depth(Format::D32_FLOAT, w, h);
+  fillPattern(color);
+  depth.clearDepth(0.5f);
+  ClearValues clear;
+  clear.color[0] = vec4{0.0f, 0.0f, 1.0f, 1.0f};
+  clear.depth = 1.0f;  // the draw at 0.25 passes the cleared depth, not the stale 0.5's
+  StoreOps store;
+  store.depth = StoreOp::DontCare;
+  drawRectangle(color, depth, clear, 10, 20, 30, 40, store);
+  const std::uint32_t blue = 0xffff0000u, red = 0xff0000ffu;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      ASSERT_EQ(texelWord(color, x, y), inside(x, y, 10, 20, 30, 40) ? red : blue) << x << ", " << y;
+      ASSERT_EQ(depth.readDepth(x, y), 0.5f) << x << ", " << y;
+    }
+
+  // And the other way round: the color is left, the depth stored.
+  fillPattern(color);
+  store = {};
+  store.color[0] = StoreOp::DontCare;
+  drawRectangle(color, depth, clear, 10, 20, 30, 40, store);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      ASSERT_EQ(texelWord(color, x, y), pattern(x, y)) << x << ", " << y;
+      ASSERT_EQ(depth.readDepth(x, y), inside(x, y, 10, 20, 30, 40) ? 0.25f : 1.0f) << x << ", " << y;
     }
 }
 

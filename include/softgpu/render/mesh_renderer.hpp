@@ -84,6 +84,10 @@ struct MeshRenderSettings {
   /// Samples per pixel (1, 2, 4, 8 or 16): above 1 the frame renders multisampled and is
   /// resolved (color and depth averaged) into color() and depth().
   int samples = 1;
+  /// Whether depth() holds the frame's depth. Off, the depth buffer serves the depth test
+  /// only: it is not written back (StoreOp::DontCare), which saves a frame's worth of memory
+  /// traffic, and depth() holds nothing of the frame. The depth shading mode keeps it anyway.
+  bool keepDepth = true;
 };
 
 /// Holds the GPU-side copy of a mesh and renders frames of it.

@@ -82,6 +82,10 @@ struct SceneRenderSettings {
   ShadingMode shading = ShadingMode::Phong;
   DepthMode depthMode = DepthMode::Reverse;
   int samples = 1;  ///< 1, 2, 4, 8 or 16: above 1 rendered multisampled and resolved
+  /// Whether depth() holds the frame's depth. Off, the depth buffer serves the depth test
+  /// only: it is not written back (StoreOp::DontCare), which saves a frame's worth of memory
+  /// traffic, and depth() holds nothing of the frame. The depth shading mode keeps it anyway.
+  bool keepDepth = true;
   vec3 background{0.0f};              ///< clear color; id and depth modes clear to 0
   vec3 lightDir{0.3f, 0.4f, 1.0f};    ///< view-space direction towards the light
   bool frustumCulling = true;

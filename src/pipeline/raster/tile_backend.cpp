@@ -8,14 +8,14 @@
 namespace softgpu::detail {
 
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, const ClearValues& clear,
-                std::span<FragmentCounters> countersByDraw, TileState& state) {
+                const StoreOps& store, std::span<FragmentCounters> countersByDraw, TileState& state) {
   const Rect rect = bins.tileRect(tile);
   // A tile that the pass neither clears nor draws to keeps its texels: nothing to load or store.
   const bool clears = clear.depth || clear.stencil ||
                       std::any_of(clear.color.begin(), clear.color.begin() + target.colorCount,
                                   [](const auto& c) { return c.has_value(); });
   if (!clears && bins.empty(tile)) return;
-  const AttachmentSet& attachments = state.memory.begin(target, rect, bins.tileSize(), clear);
+  const AttachmentSet& attachments = state.memory.begin(target, rect, bins.tileSize(), clear, store);
   // Hi-Z keeps per-pixel depth ranges: off for multisampled targets.
   state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth);
   state.visibility.begin(rect);

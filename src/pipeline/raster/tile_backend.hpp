@@ -16,6 +16,6 @@ namespace softgpu::detail {
 /// `target`: the pass's attachments; `countersByDraw` is indexed by DrawContext::drawIndex;
 /// `state` is the worker's, reused from tile to tile (its tile memory prepared for `target`).
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, const ClearValues& clear,
-                std::span<FragmentCounters> countersByDraw, TileState& state);
+                const StoreOps& store, std::span<FragmentCounters> countersByDraw, TileState& state);
 
 }  // namespace softgpu::detail

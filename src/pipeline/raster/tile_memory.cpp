@@ -96,8 +96,9 @@ void TileMemory::prepare(const AttachmentSet& target, int tileSize) {
 }
 
 const AttachmentSet& TileMemory::begin(const AttachmentSet& target, const Rect& tile, int tileSize,
-                                       const ClearValues& clear) {
+                                       const ClearValues& clear, const StoreOps& store) {
   target_ = target;
+  store_ = store;
   tile_ = target;
   rect_ = tile;
   tile_.height = tileSize;  // the rows of one sample plane of a tile image
@@ -128,8 +129,8 @@ void TileMemory::end() {
     streamed |= streaming;
   };
   for (int a = 0; a < target_.colorCount; ++a)
-    if (target_.color[a]) store(*tile_.color[a], *target_.color[a]);
-  if (target_.depth) store(*tile_.depth, *target_.depth);
+    if (target_.color[a] && store_.color[a] == StoreOp::Store) store(*tile_.color[a], *target_.color[a]);
+  if (target_.depth && store_.depth == StoreOp::Store) store(*tile_.depth, *target_.depth);
   if (streamed) finishStreamingStores();
 }
 

@@ -24,8 +24,9 @@ class TileMemory {
   /// Loads `tile` of the target's attachments into tile memory: aspects the pass clears are
   /// cleared there, the others copied in. Returns the attachments the tile's kernels use,
   /// addressed in the target's pixel coordinates.
-  const AttachmentSet& begin(const AttachmentSet& target, const Rect& tile, int tileSize, const ClearValues& clear);
-  /// Writes the tile back to the target's attachments.
+  const AttachmentSet& begin(const AttachmentSet& target, const Rect& tile, int tileSize, const ClearValues& clear,
+                             const StoreOps& store);
+  /// Writes the tile back to the target's attachments whose store op is Store.
   void end();
 
  private:
@@ -35,6 +36,7 @@ class TileMemory {
   Image& acquire(const Image& attachment, int tileSize, std::uint64_t& taken);
 
   AttachmentSet target_, tile_;
+  StoreOps store_;
   Rect rect_{};
   std::vector<std::unique_ptr<Image>> pool_;
 };
