@@ -1,6 +1,6 @@
-// Decoding of JPEG files through libjpeg-turbo (Debian's libjpeg62-turbo), the JPEG group's
-// library that OSS-Fuzz keeps under fuzzing; stb_image's JPEG decoder overran its Huffman
-// tables on corrupt files (found by tests/fuzz/fuzz_stb_image).
+// Decoding of JPEG files through libjpeg-turbo (Debian's libjpeg62-turbo), the libjpeg that
+// OSS-Fuzz keeps under fuzzing; stb_image's JPEG decoder overran its Huffman tables on
+// corrupt files (found by tests/fuzz/fuzz_stb_image, in CI).
 #pragma once
 
 #include <cstddef>

@@ -1,8 +1,7 @@
-// Fuzzes loadGltf: the input is a .gltf (JSON) or .glb file, written to a private directory
+// Fuzzes loadGltf: the input is a .gltf (JSON) or .glb file, written to a directory of its own
 // beside a buffer file b.bin and an image t.png that it may reference by URI. Any input must give
 // a Scene whose references and indices are in range, or a LoadError; sampling its animations
 // must not fault either.
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -69,7 +68,8 @@ void check(const softgpu::scene::Scene& s) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  directory = std::filesystem::temp_directory_path() / ("softgpu_fuzz_gltf_" + std::to_string(::getpid()));
+  // The same path in every run (scripts/fuzz.sh gives a fixed TMPDIR), as in fuzz_obj_mtl.
+  directory = std::filesystem::temp_directory_path() / "softgpu_fuzz_gltf";
   std::filesystem::create_directories(directory);
   writeFile(directory / "b.bin", std::string(64, '\x3f'));
   writeFile(directory / "t.png", "not really a png");

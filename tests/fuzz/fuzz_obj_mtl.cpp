@@ -1,8 +1,7 @@
 // Fuzzes loadObj with its MTL library: the input is an OBJ text, optionally followed by a line
 // "#MTL" and the text of the MTL file "m.mtl" beside it (seeds say `mtllib m.mtl`). Both are
-// written to a private directory, with a texture file t.png for map_Kd to find. Any input must
+// written to a directory of its own, with a texture file t.png for map_Kd to find. Any input must
 // give a Mesh or a LoadError.
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -26,7 +25,9 @@ void writeFile(const std::filesystem::path& path, std::string_view text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  directory = std::filesystem::temp_directory_path() / ("softgpu_fuzz_obj_" + std::to_string(::getpid()));
+  // The same path in every run (scripts/fuzz.sh gives a fixed TMPDIR): the paths end up in
+  // error messages, whose lengths and bytes would otherwise steer the fuzzer differently.
+  directory = std::filesystem::temp_directory_path() / "softgpu_fuzz_obj";
   std::filesystem::create_directories(directory);
   writeFile(directory / "t.png", "texture");
   return 0;
