@@ -8,10 +8,12 @@
 #   SOFTGPU_FUZZ_SECONDS   a time bound per fuzzer instead of a count (for exploring)
 #   SOFTGPU_FUZZ_TARGETS   which fuzzers (default: fuzz_stb_image fuzz_exr fuzz_obj_mtl fuzz_gltf)
 #   SOFTGPU_FUZZ_SEED      libFuzzer's random seed (default 1; "random" for a new one each run)
-# Reproducible by default: a fixed seed and count, address randomization off (libFuzzer's
-# comparison tracing records pointer values, so with random addresses two runs of one seed
-# part ways), no corpus reloading, and fixed paths; a run here then tries exactly the inputs
-# CI will. Looking further is a developer's run:
+# Reproducible by default: libFuzzer's comparison tracing records pointer values, so a run is
+# only repeatable where every address is. Hence a fixed seed and count, address randomization
+# off, no corpus reloading, a binary that does not depend on the checkout's path (see
+# tests/fuzz/CMakeLists.txt), and each fuzzer started in a fixed directory with relative paths
+# and a fixed environment (argv and the environment lie on the stack). A run here then tries
+# exactly the inputs CI will. Looking further is a developer's run:
 #   SOFTGPU_FUZZ_SEED=random SOFTGPU_FUZZ_SECONDS=600 scripts/fuzz.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,14 +35,17 @@ cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_
 cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds
 "$build/make_fuzz_seeds" "$build/corpus"
 mkdir -p "$build/artifacts"
-# A fixed temporary directory (fuzz_obj_mtl writes its files there), emptied before and after.
+# A fixed temporary directory (fuzz_obj_mtl and fuzz_gltf write their files there), emptied
+# before and after; runs from other checkouts wait for it.
 export TMPDIR=/tmp/softgpu-fuzz
+exec 9> "$TMPDIR.lock"
+flock 9
 rm -rf "$TMPDIR"
 mkdir -p "$TMPDIR"
 trap 'rm -rf "$TMPDIR"' EXIT
 norandom=()
 if setarch "$(uname -m)" -R true 2>/dev/null; then
-  norandom=(setarch "$(uname -m)" -R)
+  norandom=("$(command -v setarch)" "$(uname -m)" -R)
 else
   echo "fuzz.sh: cannot turn address randomization off (setarch -R); runs may differ from other machines'"
 fi
@@ -54,13 +59,19 @@ for target in "${targets[@]}"; do
     bound=(-runs="$count") what="$count inputs"
   fi
   echo "== $target: $what (seed $seed)"
-  # New inputs go to a directory of this run (the first one given); the seeds stay as generated.
-  found="$TMPDIR/found-$target"
-  mkdir -p "$found"
+  # The fuzzer, its seeds and a directory for new inputs (the first one given, so the seeds stay
+  # as generated) side by side in $TMPDIR, where it runs.
+  cp "$build/$target" "$TMPDIR/$target"
+  rm -rf "$TMPDIR/seeds-$target" "$TMPDIR/found-$target" "$TMPDIR/artifacts"
+  cp -r "$build/corpus/$target" "$TMPDIR/seeds-$target"
+  mkdir -p "$TMPDIR/found-$target" "$TMPDIR/artifacts"
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb: the loaders bound their memory well below.
-  if ! "${norandom[@]}" "$build/$target" -seed="$seed" "${bound[@]}" -reload=0 -timeout=10 -rss_limit_mb=2048 \
-       -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$found" "$build/corpus/$target" \
-       2> "$build/$target.log"; then
+  status=0
+  (cd "$TMPDIR" && env -i PATH=/usr/bin:/bin TMPDIR="$TMPDIR" "${norandom[@]}" "./$target" -seed="$seed" "${bound[@]}" \
+     -reload=0 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="artifacts/$target-" \
+     "found-$target" "seeds-$target") 2> "$build/$target.log" || status=$?
+  cp -r "$TMPDIR/artifacts/." "$build/artifacts/"
+  if ((status)); then
     failed+=("$target")
     tail -n 40 "$build/$target.log"
   else

@@ -13,7 +13,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "libFuzzer needs clang (scripts/fuzz.sh uses clang++-14)")
 endif()
 
-set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. REALPATH)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
@@ -21,6 +21,10 @@ find_package(JPEG REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+# The same binary from any checkout: source paths (in __FILE__ and the sanitizers' source
+# locations) relative to the checkout, so that where the data lies, and so the fuzzing of
+# scripts/fuzz.sh, does not depend on where the checkout is.
+add_compile_options(-ffile-prefix-map=${ROOT}/=)
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/io/*.cpp)
 file(GLOB GLTF_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/scene/gltf/*.cpp)
 add_library(fuzz_loaders STATIC
