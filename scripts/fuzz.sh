@@ -33,6 +33,8 @@ declare -A runs=([fuzz_stb_image]=200000 [fuzz_exr]=5000 [fuzz_obj_mtl]=100000 [
 
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j2 --target "${targets[@]}" make_fuzz_seeds
+# The seeds anew each time: nothing of an earlier run may change where this one starts.
+rm -rf "$build/corpus"
 "$build/make_fuzz_seeds" "$build/corpus"
 mkdir -p "$build/artifacts"
 # A fixed temporary directory (fuzz_obj_mtl and fuzz_gltf write their files there), emptied
