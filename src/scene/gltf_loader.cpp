@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <new>
+#include <stdexcept>
 #include <string_view>
 
 #include "gltf/gltf_animations.hpp"
@@ -187,10 +189,21 @@ Scene loadGltf(const fs::path& path, const GltfLoadOptions& options, std::vector
   std::string err, warn;
   fs::path baseDir = path.parent_path();
   if (baseDir.empty()) baseDir = ".";
-  const bool ok = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                       static_cast<unsigned>(bytes.size()), baseDir.string())
-                         : parser.LoadASCIIFromString(&model, &err, &warn, json.data(),
-                                                      static_cast<unsigned>(json.size()), baseDir.string());
+  bool ok = false;
+  try {
+    ok = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()),
+                                              baseDir.string())
+                : parser.LoadASCIIFromString(&model, &err, &warn, json.data(), static_cast<unsigned>(json.size()),
+                                             baseDir.string());
+  } catch (const LoadError&) {
+    throw;  // from our callbacks, already naming the file
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // tinygltf indexes some arrays with at() unchecked: a GLB whose buffer list it had not
+    // filled threw std::out_of_range (found by fuzz_gltf with a random seed).
+    context.fail(std::string("malformed glTF: the parser failed (") + e.what() + ")");
+  }
   if (!warn.empty()) {
     std::size_t start = 0;
     while (start < warn.size()) {

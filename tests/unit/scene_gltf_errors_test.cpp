@@ -222,6 +222,19 @@ TEST(GltfErrorsFiles, MissingFileAndDirectory) {
   }
 }
 
+TEST(GltfErrorsFiles, ParserExceptionsBecomeLoadErrors) {
+  // tinygltf throws std::out_of_range on this GLB (tests/data/README.md).
+  const auto path = std::filesystem::path(SOFTGPU_TEST_DATA) / "gltf" / "tinygltf_out_of_range.glb";
+  try {
+    loadGltf(path);
+    ADD_FAILURE() << "no LoadError";
+  } catch (const LoadError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("malformed glTF: the parser failed"), std::string::npos) << message;
+  }
+}
+
 TEST(GltfErrorsFiles, DecodedDataBeyondTheLimitIsRefused) {
   GltfBuilder b;
   const int pos = b.addFloats(std::vector<float>(3000, 1.0f), "VEC3");
