@@ -192,19 +192,23 @@ std::vector<ErrorCase> cases() {
   return c;
 }
 
-class GltfErrors : public testing::TestWithParam<ErrorCase> {};
-
-TEST_P(GltfErrors, NameTheFileAndTheProblem) {
-  const ErrorCase& c = GetParam();
-  const auto path = writeScratch("error_" + c.name + ".gltf", c.bytes);
+/// loadGltf(path) must throw a LoadError whose message starts with the path and contains `detail`.
+void expectLoadError(const std::filesystem::path& path, const std::string& detail) {
   try {
     loadGltf(path);
     ADD_FAILURE() << "no LoadError";
   } catch (const LoadError& e) {
     const std::string message = e.what();
     EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(c.detail), std::string::npos) << message;
+    EXPECT_NE(message.find(detail), std::string::npos) << message;
   }
+}
+
+class GltfErrors : public testing::TestWithParam<ErrorCase> {};
+
+TEST_P(GltfErrors, NameTheFileAndTheProblem) {
+  const ErrorCase& c = GetParam();
+  expectLoadError(writeScratch("error_" + c.name + ".gltf", c.bytes), c.detail);
 }
 
 INSTANTIATE_TEST_SUITE_P(Gltf, GltfErrors, testing::ValuesIn(cases()),
@@ -224,15 +228,8 @@ TEST(GltfErrorsFiles, MissingFileAndDirectory) {
 
 TEST(GltfErrorsFiles, ParserExceptionsBecomeLoadErrors) {
   // tinygltf throws std::out_of_range on this GLB (tests/data/README.md).
-  const auto path = std::filesystem::path(SOFTGPU_TEST_DATA) / "gltf" / "tinygltf_out_of_range.glb";
-  try {
-    loadGltf(path);
-    ADD_FAILURE() << "no LoadError";
-  } catch (const LoadError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find("malformed glTF: the parser failed"), std::string::npos) << message;
-  }
+  expectLoadError(std::filesystem::path(SOFTGPU_TEST_DATA) / "gltf" / "tinygltf_out_of_range.glb",
+                  "malformed glTF: the parser failed");
 }
 
 TEST(GltfErrorsFiles, DecodedDataBeyondTheLimitIsRefused) {

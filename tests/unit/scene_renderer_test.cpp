@@ -2,9 +2,10 @@
 // nearly coplanar far planes, the draw order and image of coplanar transparent quads over
 // frames and camera moves, alpha mask, back-face culling, skinning and morphing against
 // the same geometry placed by a node, vertex colors, KHR_texture_transform in the unlit and
-// pbr modes, and the ids of the id mode.
+// pbr modes, the ids of the id mode, and keepDepth off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -137,6 +138,29 @@ TEST(SceneRendererDepth, DepthModesOrderOrdinarySurfacesAlike) {
     renderer.renderFrame(lookAtViewCamera(cameraAt({0.0f, 0.0f, 3.0f})));
     EXPECT_EQ(pixel(renderer.color(), kSize / 2, kSize / 2), (std::array<std::uint8_t, 4>{255, 0, 0, 255}))
         << depthModeName(mode);
+  }
+}
+
+TEST(SceneRendererDepth, WithoutKeepDepthTheColorIsTheSameAndDepthIsNotWritten) {
+  scene::Scene s;
+  addMeshNode(s, square(1.0f, addMaterial(s, {1.0f, 0.0f, 0.0f, 1.0f})));
+  Device device{DeviceOptions{.threads = 2}};
+  for (const int samples : {1, 4}) {
+    SCOPED_TRACE(samples);
+    const auto render = [&](bool keepDepth) {
+      SceneRenderSettings settings = unlitSettings();
+      settings.samples = samples;
+      settings.depthMode = DepthMode::Standard;  // cleared to 1, the initial zeros stand out
+      settings.keepDepth = keepDepth;
+      SceneRenderer renderer(device, s, settings);
+      renderer.renderFrame(lookAtViewCamera(cameraAt({0.0f, 0.0f, 3.0f})));
+      return std::pair{bytes(renderer.color()), renderer.depth().readFloats()};
+    };
+    const auto [keptColor, keptDepth] = render(true);
+    const auto [color, depth] = render(false);
+    EXPECT_EQ(color, keptColor);
+    EXPECT_EQ(std::count(keptDepth.begin(), keptDepth.end(), 0.0f), 0);  // drawn or cleared everywhere
+    EXPECT_EQ(std::count(depth.begin(), depth.end(), 0.0f), static_cast<long>(depth.size()));  // never written
   }
 }
 
