@@ -1,10 +1,17 @@
 // Per-lane helpers of the texture kernels, generic over the lane type F (float or Lanes):
-// the matching 32-bit integer type, conversions, and "generate" (one scalar function call per
-// lane, used for gathers of texels and table entries at per-lane addresses).
+// the matching 32-bit integer type, conversions, "generate" (one scalar function call per
+// lane) and the gathers of 32-bit words and table entries at per-lane addresses (one
+// hardware gather instruction with AVX-512 or AVX2).
 #pragma once
 
+#include <bit>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
+#if defined(__AVX2__) || defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "softgpu/math/lanes.hpp"
 
@@ -40,6 +47,38 @@ template <class V, class Fn> V generate(Fn&& fn) {
   else return V([&](auto i) { return fn(static_cast<int>(decltype(i)::value)); });
 }
 
+/// The 32-bit words at byte offsets from `base`, one per lane (unaligned reads are fine).
+template <class F> IntT<F> gatherWords(const std::byte* base, const IntT<F>& byteOffset) {
+  using I = IntT<F>;
+#if defined(__AVX512F__)
+  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m512i))
+    return std::bit_cast<I>(_mm512_i32gather_epi32(std::bit_cast<__m512i>(byteOffset), base, 1));
+#endif
+#if defined(__AVX2__)
+  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m256i))
+    return std::bit_cast<I>(
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), std::bit_cast<__m256i>(byteOffset), 1));
+#endif
+  return generate<I>([&](int i) {
+    std::int32_t w;
+    std::memcpy(&w, base + laneOf(byteOffset, i), 4);
+    return w;
+  });
+}
+
+/// table[index] per lane.
+template <class F> F gatherTable(const float* table, const IntT<F>& index) {
+#if defined(__AVX512F__)
+  if constexpr (kIsLanes<F> && sizeof(F) == sizeof(__m512))
+    return std::bit_cast<F>(_mm512_i32gather_ps(std::bit_cast<__m512i>(index), table, 4));
+#endif
+#if defined(__AVX2__)
+  if constexpr (kIsLanes<F> && sizeof(F) == sizeof(__m256))
+    return std::bit_cast<F>(_mm256_i32gather_ps(table, std::bit_cast<__m256i>(index), 4));
+#endif
+  return generate<F>([&](int i) { return table[laneOf(index, i)]; });
+}
+
 /// The largest lane value (the value itself for a scalar).
 template <class F> float maxLane(const F& v) {
   if constexpr (kIsLanes<F>) return stdx::hmax(v);
@@ -47,5 +86,11 @@ template <class F> float maxLane(const F& v) {
 }
 
 template <class F> F ceilLanes(const F& v) { return -floor(-v); }
+
+/// v clamped to [lo, hi], NaN to lo.
+template <class F> F safeClamp(const F& v, float lo, float hi) {
+  F r = select(v >= F(lo), v, F(lo));
+  return select(r <= F(hi), r, F(hi));
+}
 
 }  // namespace softgpu::detail

@@ -25,6 +25,11 @@ inline const std::array<float, 256>& srgbDecodeTable() {
   return table;
 }
 
+/// The sRGB decode of 8-bit values (0..255 per lane), by gathers from the table. (Permutes
+/// within registers instead of the gather, 8 vpermt2ps and 7 blends per lookup, were slower
+/// on Zen 4, whose 512-bit permutes take two passes.)
+template <class F> F srgbDecodeLanes(const IntT<F>& value) { return gatherTable<F>(srgbDecodeTable().data(), value); }
+
 /// Addressing numbers of the level each lane reads.
 template <class F> struct LevelLanes {
   IntT<F> offset, widthInt, blocksPerRow, sliceStride;
@@ -71,22 +76,11 @@ IntT<F> texelByteOffset(const LevelLanes<F>& l, bool tiled, int texelSize, const
 /// Formats other than RGBA8 (out of line, so the inlined common path stays small): 32-bit
 /// floats by loading them, the rest one texel at a time through the format's own decoder.
 template <class F> [[gnu::noinline]] vec4T<F> loadTexelsDecoded(Format format, const std::byte* data, const IntT<F>& offset) {
-  const auto word = [&](int i, int byte) {
-    std::int32_t w;
-    std::memcpy(&w, data + laneOf(offset, i) + byte, 4);
-    return w;
-  };
+  const auto word = [&](int byte) { return std::bit_cast<F>(gatherWords<F>(data + byte, offset)); };
   switch (format) {
     case Format::R32_FLOAT:
-    case Format::D32_FLOAT: {
-      const F r = generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); });
-      return {r, F(0.0f), F(0.0f), F(1.0f)};
-    }
-    case Format::RGBA32_FLOAT:
-      return {generate<F>([&](int i) { return std::bit_cast<float>(word(i, 0)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 4)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 8)); }),
-              generate<F>([&](int i) { return std::bit_cast<float>(word(i, 12)); })};
+    case Format::D32_FLOAT: return {word(0), F(0.0f), F(0.0f), F(1.0f)};
+    case Format::RGBA32_FLOAT: return {word(0), word(4), word(8), word(12)};
     default: break;
   }
   if constexpr (kIsLanes<F>) {
@@ -106,22 +100,16 @@ template <class F> [[gnu::noinline]] vec4T<F> loadTexelsDecoded(Format format, c
 /// The texels at per-lane byte offsets, decoded to linear RGBA.
 template <class F> vec4T<F> loadTexels(Format format, const std::byte* data, const IntT<F>& offset) {
   using I = IntT<F>;
-  const auto word = [&](int i, int byte) {
-    std::int32_t w;
-    std::memcpy(&w, data + laneOf(offset, i) + byte, 4);
-    return w;
-  };
   switch (format) {
     case Format::RGBA8_UNORM: {
-      const I w = generate<I>([&](int i) { return word(i, 0); });
+      const I w = gatherWords<F>(data, offset);
       constexpr float k = 1.0f / 255.0f;
       return {toFloat<F>(w & 255) * k, toFloat<F>((w >> 8) & 255) * k, toFloat<F>((w >> 16) & 255) * k,
               toFloat<F>((w >> 24) & 255) * k};
     }
     case Format::RGBA8_SRGB: {
-      const I w = generate<I>([&](int i) { return word(i, 0); });
-      const std::array<float, 256>& lut = srgbDecodeTable();
-      const auto channel = [&](int shift) { return generate<F>([&](int i) { return lut[(laneOf(w, i) >> shift) & 255]; }); };
+      const I w = gatherWords<F>(data, offset);
+      const auto channel = [&](int shift) { return srgbDecodeLanes<F>((w >> shift) & 255); };
       return {channel(0), channel(8), channel(16), toFloat<F>((w >> 24) & 255) * (1.0f / 255.0f)};
     }
     default: break;

@@ -14,6 +14,7 @@
 #include "softgpu/detail/depth_compare.hpp"
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
+#include "softgpu/detail/texture_fast_path.hpp"
 #include "softgpu/sampler.hpp"
 
 namespace softgpu {
@@ -116,11 +117,6 @@ template <class F> struct LodResult {
   F probes{1.0f};  ///< N, 1 without anisotropy
   vec3T<F> major;  ///< derivative along the major axis (normalized units)
 };
-
-template <class F> F safeClamp(const F& v, float lo, float hi) {
-  F r = select(v >= F(lo), v, F(lo));  // NaN -> lo
-  return select(r <= F(hi), r, F(hi));
-}
 
 /// log2 in SIMD (the library's std::log2 of a Lanes is one call per lane): the exponent from
 /// the bits, and log of the mantissa m in [sqrt(1/2), sqrt(2)) by the atanh series
@@ -371,6 +367,9 @@ template <class F, int Dims>
 template <class F> vec4T<F> sample(const SampledTexture& st, const SampleRequest<F>& r) {
   if (!st.valid()) return vec4T<F>{F(0.0f)};  // an unbound texture reads 0, never a null texture
   const LodResult<F> lod = computeLod(st.sampler(), *st.texture(), filterDims(st.texture()->type()), r);
+  const bool plainRequest = !r.compare && r.offset.x == 0 && r.offset.y == 0 && r.offset.z == 0;
+  if (plainRequest && fastBilinearRgba8(*st.texture(), st.sampler()))
+    return sampleBilinearRgba8<F>(st, r.coord, lod.clamped);
   switch (filterDims(st.texture()->type())) {
     case 1: return sampleWithLodOutOfLine<F, 1>(st, r, lod);
     case 3: return sampleWithLodOutOfLine<F, 3>(st, r, lod);

@@ -1,0 +1,124 @@
+// The common case of texture sampling on its own short path: a 2D RGBA8 texture (UNORM or
+// sRGB) filtered linearly within each level (bilinear or trilinear), wrapped by repeat,
+// mirrored repeat or clamp to edge, without comparison, anisotropy, offsets or
+// unnormalized coordinates. It computes what the general kernel (texture_sampling.hpp) does
+// for these states, with the same arithmetic, but without its per-tap masks (border texels,
+// nearest lanes) and with all the texel reads of both levels issued before any is decoded,
+// so that their cache misses overlap.
+#pragma once
+
+#include "softgpu/detail/texel_fetch.hpp"
+#include "softgpu/detail/texel_wrap.hpp"
+#include "softgpu/sampler.hpp"
+
+namespace softgpu::detail {
+
+/// Whether the fast path computes this sampler on this texture (requests with offsets or
+/// comparison go the general way).
+inline bool fastBilinearRgba8(const Texture& tex, const SamplerState& s) {
+  const auto wrapsSimply = [](AddressMode m) {
+    return m == AddressMode::Repeat || m == AddressMode::MirroredRepeat || m == AddressMode::ClampToEdge;
+  };
+  return tex.type() == TextureType::Tex2D &&
+         (tex.format() == Format::RGBA8_UNORM || tex.format() == Format::RGBA8_SRGB) &&
+         s.magFilter == Filter::Linear && s.minFilter == Filter::Linear && !s.compareEnable &&
+         !s.unnormalizedCoordinates && !(s.anisotropyEnable && s.maxAnisotropy > 1.0f) &&
+         wrapsSimply(s.addressModeU) && wrapsSimply(s.addressModeV);
+}
+
+/// The two texel columns (or rows) of a linear footprint starting at integer-valued i0.
+template <class F> struct TapPair {
+  IntT<F> first, second;
+};
+
+template <class F> TapPair<F> wrapPair(const F& i0, const F& n, AddressMode mode) {
+  Mask<F> noBorder(false);
+  const F a = wrapTexel(i0, n, mode, noBorder);
+  F b;
+  if (mode == AddressMode::Repeat) {
+    b = a + F(1.0f);  // (i0 + 1) mod n without a second division
+    b = select(b >= n, F(0.0f), b);
+  } else {
+    b = wrapTexel(i0 + F(1.0f), n, mode, noBorder);
+  }
+  return {toInt(a), toInt(b)};
+}
+
+/// The 2x2 footprint of one level: the four packed texels and the weights along u and v.
+template <class F> struct Footprint {
+  IntT<F> texel[4];  ///< (0,0), (1,0), (0,1), (1,1)
+  F fracU, fracV;
+};
+
+template <class F>
+Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const LevelLanes<F>& level, const F& u,
+                           const F& v) {
+  Footprint<F> fp;
+  const F a = u * level.width - F(0.5f), b = v * level.height - F(0.5f);
+  const F baseU = floor(a), baseV = floor(b);
+  fp.fracU = a - baseU;
+  fp.fracV = b - baseV;
+  const TapPair<F> x = wrapPair(baseU, level.width, s.addressModeU);
+  const TapPair<F> y = wrapPair(baseV, level.height, s.addressModeV);
+  // Texel index = row part + column part: the bits of the tiled index split by axis.
+  IntT<F> row[2], column[2];
+  if (tex.tiled()) {
+    row[0] = (((y.first >> 2) * level.blocksPerRow) << 4) | ((y.first & 3) << 2);
+    row[1] = (((y.second >> 2) * level.blocksPerRow) << 4) | ((y.second & 3) << 2);
+    column[0] = ((x.first >> 2) << 4) | (x.first & 3);
+    column[1] = ((x.second >> 2) << 4) | (x.second & 3);
+  } else {
+    row[0] = y.first * level.widthInt;
+    row[1] = y.second * level.widthInt;
+    column[0] = x.first;
+    column[1] = x.second;
+  }
+  for (int t = 0; t < 4; ++t)
+    fp.texel[t] = gatherWords<F>(tex.data(), level.offset + ((row[t >> 1] + column[t & 1]) << 2));
+  return fp;
+}
+
+template <class F> vec4T<F> decodeRgba8(const IntT<F>& w, bool srgb) {
+  constexpr float k = 1.0f / 255.0f;
+  const F alpha = toFloat<F>((w >> 24) & 255) * k;
+  if (srgb) return {srgbDecodeLanes<F>(w & 255), srgbDecodeLanes<F>((w >> 8) & 255), srgbDecodeLanes<F>((w >> 16) & 255), alpha};
+  return {toFloat<F>(w & 255) * k, toFloat<F>((w >> 8) & 255) * k, toFloat<F>((w >> 16) & 255) * k, alpha};
+}
+
+/// The bilinear sum of the spec's "Texel Filtering", taps in the general kernel's order.
+template <class F> vec4T<F> filterFootprint(const Footprint<F>& fp, bool srgb) {
+  vec4T<F> sum{F(0.0f)};
+  for (int t = 0; t < 4; ++t) {
+    const F wu = (t & 1) ? fp.fracU : F(1.0f) - fp.fracU;
+    const F wv = (t >> 1) ? fp.fracV : F(1.0f) - fp.fracV;
+    sum += decodeRgba8<F>(fp.texel[t], srgb) * (wu * wv);
+  }
+  return sum;
+}
+
+/// texture() with the level (or the two levels) of an already computed LOD.
+template <class F>
+vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, const F& clampedLod) {
+  const Texture& tex = *st.texture();
+  const SamplerState& s = st.sampler();
+  const bool srgb = tex.format() == Format::RGBA8_SRGB;
+  const float q = static_cast<float>(tex.levels() - 1);
+  const F dPrime = safeClamp(clampedLod, 0.0f, q);
+  if (s.mipmapMode == MipmapMode::Nearest) {
+    const F d = select(dPrime <= F(0.5f), F(0.0f), ceilLanes(dPrime + F(0.5f)) - F(1.0f));
+    const LevelLanes<F> level = gatherLevel<F>(tex.levelTable(), toInt(d));
+    return filterFootprint(readFootprint(tex, s, level, coord.x, coord.y), srgb);
+  }
+  const F dHi = floor(dPrime);
+  const F delta = dPrime - dHi;
+  const LevelLanes<F> hiLevel = gatherLevel<F>(tex.levelTable(), toInt(dHi));
+  const Footprint<F> hiTaps = readFootprint(tex, s, hiLevel, coord.x, coord.y);
+  if (!any(delta > F(0.0f))) return filterFootprint(hiTaps, srgb);
+  const LevelLanes<F> loLevel = gatherLevel<F>(tex.levelTable(), toInt(min(dHi + F(1.0f), F(q))));
+  const Footprint<F> loTaps = readFootprint(tex, s, loLevel, coord.x, coord.y);
+  const vec4T<F> hi = filterFootprint(hiTaps, srgb);
+  const vec4T<F> lo = filterFootprint(loTaps, srgb);
+  return hi + (lo - hi) * delta;
+}
+
+}  // namespace softgpu::detail

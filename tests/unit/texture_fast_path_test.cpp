@@ -1,0 +1,135 @@
+// The fast path of 2D RGBA8 bilinear and trilinear sampling (texture_fast_path.hpp) against
+// the general kernel it stands in for (texture_sampling.hpp, itself tested against closed
+// forms in texture_filter_test.cpp): the same values for one fragment and for SIMD lanes, over
+// formats, layouts, odd sizes, address modes, mipmap modes and LODs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "softgpu/softgpu.hpp"
+
+namespace softgpu {
+namespace {
+
+Texture randomRgba8(Format format, int w, int h, TextureLayout layout, bool mips, unsigned seed) {
+  Texture t({.format = format, .width = w, .height = h, .levels = mips ? 0 : 1, .layout = layout});
+  std::mt19937 rng(seed);
+  std::vector<std::uint8_t> texels(static_cast<std::size_t>(w) * h * 4);
+  for (auto& b : texels) b = static_cast<std::uint8_t>(rng() & 255);
+  t.upload(0, 0, std::as_bytes(std::span(texels)));
+  if (mips) t.generateMipmaps();
+  return t;
+}
+
+/// The general kernel on the same request, bypassing the fast path.
+template <class F>
+vec4T<F> generalKernel(const SampledTexture& st, const vec2T<F>& p, const vec2T<F>& dx, const vec2T<F>& dy) {
+  const vec4T<F> z{F(0.0f)};
+  const detail::SampleRequest<F> r = detail::makeRequest<F>(st, {p.x, p.y, F(0.0f), F(0.0f)}, detail::LodSource::Gradient,
+                                                            F(0.0f), {dx.x, dx.y, z.z, z.w}, {dy.x, dy.y, z.z, z.w});
+  const detail::LodResult<F> lod = detail::computeLod(st.sampler(), *st.texture(), 2, r);
+  return detail::sampleWithLod<F, 2>(st, r, lod);
+}
+
+/// The compiler fuses multiplies and adds (FMA) differently in the two code shapes, so a texel
+/// coordinate u * width - 0.5 may differ in its last bit: at 3 * 64 texels that is 1.5e-5 of a
+/// texel, which moves a bilinear weight (and the value) by as much. A wrong texel or weight
+/// shows as differences of 1/255 times a weight and more.
+constexpr float kTolerance = 3e-5f;
+
+TEST(TextureFastPath, AppliesToPlainLinearRgba8SamplersOnly) {
+  const Texture rgba = randomRgba8(Format::RGBA8_SRGB, 8, 8, TextureLayout::Tiled, true, 1);
+  SamplerState s;  // linear, linear, linear, repeat
+  EXPECT_TRUE(detail::fastBilinearRgba8(rgba, s));
+  s.addressModeV = AddressMode::ClampToBorder;
+  EXPECT_FALSE(detail::fastBilinearRgba8(rgba, s));
+  s = {};
+  s.minFilter = Filter::Nearest;
+  EXPECT_FALSE(detail::fastBilinearRgba8(rgba, s));
+  s = {};
+  s.anisotropyEnable = true;
+  s.maxAnisotropy = 4.0f;
+  EXPECT_FALSE(detail::fastBilinearRgba8(rgba, s));
+  const Texture floats({.format = Format::RGBA32_FLOAT, .width = 8, .height = 8});
+  EXPECT_FALSE(detail::fastBilinearRgba8(floats, SamplerState{}));
+  const Texture array({.type = TextureType::Tex2DArray, .format = Format::RGBA8_UNORM, .width = 8, .height = 8, .layers = 2});
+  EXPECT_FALSE(detail::fastBilinearRgba8(array, SamplerState{}));
+}
+
+TEST(TextureFastPath, GivesTheGeneralKernelsValues) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(-2.0f, 3.0f), logScale(-9.0f, 2.0f), unit(0.0f, 1.0f);
+  int compared = 0;
+  for (Format format : {Format::RGBA8_UNORM, Format::RGBA8_SRGB})
+    for (TextureLayout layout : {TextureLayout::Tiled, TextureLayout::Linear})
+      for (const auto& size : {std::array{13, 7}, std::array{64, 32}, std::array{1, 1}})
+        for (bool mips : {false, true}) {
+          const Texture tex = randomRgba8(format, size[0], size[1], layout, mips, static_cast<unsigned>(compared));
+          for (AddressMode u : {AddressMode::Repeat, AddressMode::MirroredRepeat, AddressMode::ClampToEdge})
+            for (AddressMode v : {AddressMode::Repeat, AddressMode::ClampToEdge, AddressMode::MirroredRepeat})
+              for (MipmapMode mip : {MipmapMode::Linear, MipmapMode::Nearest}) {
+                SamplerState state;
+                state.addressModeU = u;
+                state.addressModeV = v;
+                state.mipmapMode = mip;
+                state.mipLodBias = unit(rng) < 0.3f ? 0.75f : 0.0f;
+                const SampledTexture st(tex, Sampler(state));
+                ASSERT_TRUE(detail::fastBilinearRgba8(tex, state));
+                const std::string what = "format " + std::to_string(static_cast<int>(format)) + " layout " +
+                                         std::to_string(static_cast<int>(layout)) + " size " +
+                                         std::to_string(size[0]) + "x" + std::to_string(size[1]) + " modes " +
+                                         std::to_string(static_cast<int>(u)) + "," + std::to_string(static_cast<int>(v));
+                // Lanes at random points and footprints (magnified to far minified), each lane
+                // its own LOD; lane 0 also through the scalar path.
+                alignas(64) std::array<float, kLaneCount> px, py, ddx, ddy, ddxy;
+                for (int i = 0; i < kLaneCount; ++i) {
+                  px[i] = coord(rng);
+                  py[i] = coord(rng);
+                  ddx[i] = std::exp2(logScale(rng));
+                  ddy[i] = std::exp2(logScale(rng));
+                  ddxy[i] = (unit(rng) - 0.5f) * ddx[i];
+                }
+                const auto lanes = [](const std::array<float, kLaneCount>& a) { return Lanes(a.data(), stdx::vector_aligned); };
+                const vec2T<Lanes> p{lanes(px), lanes(py)}, dx{lanes(ddx), lanes(ddxy)}, dy{lanes(ddxy), lanes(ddy)};
+                const vec4T<Lanes> fast = textureGrad(st, p, dx, dy);
+                const vec4T<Lanes> general = generalKernel<Lanes>(st, p, dx, dy);
+                for (int i = 0; i < kLaneCount; ++i)
+                  for (int c = 0; c < 4; ++c)
+                    ASSERT_NEAR(fast[c][i], general[c][i], kTolerance) << what << " lane " << i << " channel " << c;
+                const vec2 p0{px[0], py[0]}, dx0{ddx[0], ddxy[0]}, dy0{ddxy[0], ddy[0]};
+                const vec4 fastScalar = textureGrad(st, p0, dx0, dy0);
+                const vec4 generalScalar = generalKernel<float>(st, p0, dx0, dy0);
+                for (int c = 0; c < 4; ++c) ASSERT_NEAR(fastScalar[c], generalScalar[c], kTolerance) << what << " scalar";
+                ++compared;
+              }
+        }
+  EXPECT_EQ(compared, 2 * 2 * 3 * 2 * 3 * 3 * 2);
+}
+
+TEST(TextureFastPath, HugeAndNonFiniteCoordinatesReadInsideTheTexture) {
+  const Texture tex = randomRgba8(Format::RGBA8_SRGB, 13, 7, TextureLayout::Tiled, true, 3);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  for (AddressMode mode : {AddressMode::Repeat, AddressMode::MirroredRepeat, AddressMode::ClampToEdge}) {
+    SamplerState state;
+    state.addressModeU = state.addressModeV = mode;
+    const SampledTexture st(tex, Sampler(state));
+    for (float c : {1e30f, -1e30f, 3e9f, inf, -inf, nan}) {
+      // Out-of-range addresses would show as crashes or sanitizer reports; the values are
+      // those of some texels (or NaN where the weights are NaN), never beyond [0, 1].
+      const vec4 a = texture(st, vec2{c, 0.5f});
+      const vec4 b = textureLod(st, vec2{0.25f, c}, 1.5f);
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_TRUE(std::isnan(a[k]) || (a[k] >= 0.0f && a[k] <= 1.0f)) << c;
+        EXPECT_TRUE(std::isnan(b[k]) || (b[k] >= 0.0f && b[k] <= 1.0f)) << c;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace softgpu
