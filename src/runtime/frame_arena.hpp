@@ -15,7 +15,9 @@
 
 namespace softgpu::detail {
 
-class FrameArena {
+// Cache-line aligned: the arenas of frontend chunks are allocated one after another and used
+// by different threads at once, and their offsets change with every allocation.
+class alignas(64) FrameArena {
  public:
   explicit FrameArena(std::size_t blockSize = 1 << 20) : blockSize_(blockSize) {}
   FrameArena(const FrameArena&) = delete;

@@ -32,8 +32,10 @@ struct AttachmentSet {
   int height = 0;   ///< of every attachment: the rows of one sample plane
 };
 
-/// Fragment counts a backend worker accumulates for one draw.
-struct FragmentCounters {
+/// Fragment counts a backend worker accumulates for one draw. Cache-line aligned: each worker
+/// counts into its own array, and two small arrays allocated one after the other would share
+/// a line that both workers write at every batch.
+struct alignas(64) FragmentCounters {
   std::uint64_t fragmentsShaded = 0;
   std::uint64_t depthTestPasses = 0;
   std::uint64_t hiZRejectedBlocks = 0;

@@ -281,14 +281,15 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
 /// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
-  PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk,
-                     PipelineStatistics& stats)
+  PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
-        chunk_(chunk), stats_(stats), floats_(in.draw->kernels->varyingFloats),
+        chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
   }
+
+  const PipelineStatistics& statistics() const { return stats_; }
 
   /// A triangle whose vertices were prepared (prepareVertices, viewport 0): the common case of
   /// a triangle inside the guard band takes the precomputed outcodes and window positions.
@@ -493,7 +494,9 @@ class PrimitiveProcessor {
   FrameArena& arena_;
   TileBins& bins_;
   int chunk_;
-  PipelineStatistics& stats_;
+  // The chunk's own counts, copied out when it is done: counting in place, per primitive, into
+  // an array of all chunks would make threads write neighbouring entries of one cache line.
+  PipelineStatistics stats_;
   int floats_;
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
@@ -565,9 +568,8 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
       const std::uint32_t groupEnd = std::min(primitives, group + kPrimitivesPerGroup);
       const int chunks = static_cast<int>((groupEnd - group + perChunk - 1) / perChunk);
       const int firstChunk = target.bins.addChunks(chunks);
-      std::fill(chunkStats, chunkStats + chunks, PipelineStatistics{});
       target.pool.parallelFor(chunks, [&](int chunk, int) {
-        PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk, chunkStats[chunk]);
+        PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk);
         const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
         const std::uint32_t begin = group + chunk * perChunk;
         const std::uint32_t end = std::min(groupEnd, begin + perChunk);
@@ -587,6 +589,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
                         break;
                     }
                   });
+        chunkStats[chunk] = processor.statistics();
       });
       std::uint64_t binned = 0;
       for (int c = 0; c < chunks; ++c) {

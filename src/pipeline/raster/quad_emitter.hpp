@@ -20,7 +20,8 @@ using BlockMask = std::uint64_t;
 inline constexpr int kBlockSize = 8;
 
 /// What the tile backend keeps for a tile across its primitives.
-struct TileState {
+// Cache-line aligned: the workers' states lie side by side in one array.
+struct alignas(64) TileState {
   TileMemory memory;
   HierarchicalDepth hiZ;
   VisibilityBuffer visibility;
