@@ -5,7 +5,7 @@
 // nothing is drawn, cleared ones are cleared everywhere, drawn ones hold the draw, for color
 // and depth. A big draw (frontend chunks of another size) gives the image that the same
 // triangles in small draws give. Store ops: a DontCare attachment is not written back while
-// the others are. Image windows (setOrigin), and the huge-page storage of large images and
+// the others are. Tiles without primitives clear in place, each aspect by its load op. Image windows (setOrigin), and the huge-page storage of large images and
 // buffers.
 #include <gtest/gtest.h>
 
@@ -135,6 +135,35 @@ TEST_P(TileMemorySizes, DontCareAttachmentsAreNotWrittenBack) {
       ASSERT_EQ(texelWord(color, x, y), pattern(x, y)) << x << ", " << y;
       ASSERT_EQ(depth.readDepth(x, y), inside(x, y, 10, 20, 30, 40) ? 0.25f : 1.0f) << x << ", " << y;
     }
+}
+
+// Tiles that nothing is drawn to skip tile memory and are cleared in the attachments
+// themselves: every sample plane, and only the aspects the pass clears (the stencil here is
+// loaded, so it keeps its values under the cleared depth).
+TEST(EmptyTiles, ClearEverySampleAndOnlyTheClearedAspects) {
+  for (int samples : {1, 4}) {
+    const int w = 150, h = 70;
+    Image color(Format::RGBA8_UNORM, w, h, samples), depth(Format::D24_UNORM_S8_UINT, w, h, samples);
+    color.clear({1.0f, 1.0f, 1.0f, 1.0f});
+    depth.clearDepth(0.5f);
+    depth.clearStencil(7);
+    ClearValues clear;
+    clear.color[0] = vec4{0.0f, 0.0f, 1.0f, 1.0f};
+    clear.depth = 1.0f;
+    CommandBuffer cb;
+    cb.beginRendering(RenderTarget::of(&color, &depth), clear);
+    cb.endRendering();
+    sharedDevice().queue().submit(cb).wait();
+    for (int s = 0; s < samples; ++s)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const vec4 c = color.readColor(x, y, s);
+          ASSERT_TRUE(c.x == 0.0f && c.y == 0.0f && c.z == 1.0f && c.w == 1.0f) << samples << " samples " << x << ", " << y;
+          ASSERT_EQ(depth.readDepth(x, y, s), 1.0f) << samples << " samples " << x << ", " << y;
+        }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) ASSERT_EQ(depth.readStencil(x, y), 7) << x << ", " << y;
+  }
 }
 
 // 1201 x 901 RGBA8 is 4.3 MB: written back with streaming stores; 201 x 131: with memcpy.

@@ -1,8 +1,6 @@
 // The per-tile backend (see tile_backend.hpp).
 #include "tile_backend.hpp"
 
-#include <algorithm>
-
 #include "rasterizers.hpp"
 
 namespace softgpu::detail {
@@ -10,11 +8,11 @@ namespace softgpu::detail {
 void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, const ClearValues& clear,
                 const StoreOps& store, std::span<FragmentCounters> countersByDraw, TileState& state) {
   const Rect rect = bins.tileRect(tile);
-  // A tile that the pass neither clears nor draws to keeps its texels: nothing to load or store.
-  const bool clears = clear.depth || clear.stencil ||
-                      std::any_of(clear.color.begin(), clear.color.begin() + target.colorCount,
-                                  [](const auto& c) { return c.has_value(); });
-  if (!clears && bins.empty(tile)) return;
+  if (bins.empty(tile)) {
+    // Nothing to draw: no tile memory, only the pass's clears (the rest keeps its texels).
+    TileMemory::clearInPlace(target, rect, clear, store);
+    return;
+  }
   const AttachmentSet& attachments = state.memory.begin(target, rect, bins.tileSize(), clear, store);
   // Hi-Z keeps per-pixel depth ranges: off for multisampled targets.
   state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth);

@@ -24,26 +24,32 @@ void copyRect(const Image& from, Image& to, const Rect& r, bool streaming) {
     }
 }
 
+/// Whether stores to the image should bypass the cache.
+bool streams(const Image& image) { return image.bytes().size() >= kStreamingBytes; }
+
 /// Sets every texel of rectangle r (every sample plane) to the encoded `texel`: the first row
-/// texel by texel, then one memcpy of that row per row.
-void fillRect(Image& image, const Rect& r, const std::byte* texel) {
+/// texel by texel, then copies of that row.
+void fillRect(Image& image, const Rect& r, const std::byte* texel, bool streaming = false) {
   const std::size_t bpp = image.texelSize();
   std::byte* first = image.texel(r.x, r.y);
   for (int x = 0; x < r.width; ++x) std::memcpy(first + x * bpp, texel, bpp);
   for (int s = 0; s < image.samples(); ++s)
-    for (int y = r.y; y < r.y + r.height; ++y)
-      if (s > 0 || y > r.y) std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      if (s == 0 && y == r.y) continue;
+      if (streaming) streamingCopy(image.texel(r.x, y, s), first, r.width * bpp);
+      else std::memcpy(image.texel(r.x, y, s), first, r.width * bpp);
+    }
 }
 
-void clearRect(Image& image, const Rect& r, const vec4& value) {
+void clearRect(Image& image, const Rect& r, const vec4& value, bool streaming = false) {
   std::byte texel[16];
   encodeColor(image.format(), value, texel);
-  fillRect(image, r, texel);
+  fillRect(image, r, texel, streaming);
 }
 
 /// Clears the depth and/or stencil aspect of a depth attachment's rectangle (Vulkan clears
 /// each aspect by its own load op, so one may be cleared while the other is loaded).
-void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear) {
+void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear, bool streaming = false) {
   const Format f = image.format();
   const bool depth = clear.depth.has_value(), stencil = clear.stencil.has_value() && hasStencil(f);
   if (!depth && !stencil) return;
@@ -53,7 +59,7 @@ void clearDepthStencilRect(Image& image, const Rect& r, const ClearValues& clear
     std::byte texel[16]{};
     encodeDepth(f, depthValue, texel);
     encodeStencil(f, stencilValue, texel);
-    fillRect(image, r, texel);
+    fillRect(image, r, texel, streaming);
     return;
   }
   for (int s = 0; s < image.samples(); ++s)
@@ -124,13 +130,28 @@ const AttachmentSet& TileMemory::begin(const AttachmentSet& target, const Rect& 
 void TileMemory::end() {
   bool streamed = false;
   const auto store = [&](const Image& image, Image& attachment) {
-    const bool streaming = attachment.bytes().size() >= kStreamingBytes;
+    const bool streaming = streams(attachment);
     copyRect(image, attachment, rect_, streaming);
     streamed |= streaming;
   };
   for (int a = 0; a < target_.colorCount; ++a)
     if (target_.color[a] && store_.color[a] == StoreOp::Store) store(*tile_.color[a], *target_.color[a]);
   if (target_.depth && store_.depth == StoreOp::Store) store(*tile_.depth, *target_.depth);
+  if (streamed) finishStreamingStores();
+}
+
+void TileMemory::clearInPlace(const AttachmentSet& target, const Rect& tile, const ClearValues& clear,
+                              const StoreOps& store) {
+  bool streamed = false;
+  for (int a = 0; a < target.colorCount; ++a) {
+    if (!target.color[a] || !clear.color[a] || store.color[a] != StoreOp::Store) continue;
+    clearRect(*target.color[a], tile, *clear.color[a], streams(*target.color[a]));
+    streamed |= streams(*target.color[a]);
+  }
+  if (target.depth && store.depth == StoreOp::Store) {
+    clearDepthStencilRect(*target.depth, tile, clear, streams(*target.depth));
+    streamed |= streams(*target.depth);
+  }
   if (streamed) finishStreamingStores();
 }
 

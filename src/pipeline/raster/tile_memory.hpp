@@ -29,6 +29,12 @@ class TileMemory {
   /// Writes the tile back to the target's attachments whose store op is Store.
   void end();
 
+  /// A tile that nothing is drawn to, without tile memory: what the pass clears and stores is
+  /// cleared in the attachments themselves (streaming stores for large ones), the rest keeps
+  /// its texels.
+  static void clearInPlace(const AttachmentSet& target, const Rect& tile, const ClearValues& clear,
+                           const StoreOps& store);
+
  private:
   /// A tile image shaped like `attachment` (format, samples) and not yet taken by this tile
   /// (`taken`: bits of pool_), from the pool or new: passes with other formats (a G-buffer,
