@@ -5,7 +5,9 @@
 // textureOffset, textureSize, cube face selection, arrays and 3D.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <random>
 
@@ -165,6 +167,22 @@ TEST(TextureFilter, BorderColors) {
     // Half a texel outside the corner: a quarter texel, three quarters border.
     expectNear(texture(s, vec2{0.0f, 0.0f}), vec4{0.5f} * 0.25f + value * 0.75f, 1e-6f, "corner");
   }
+}
+
+TEST(TextureFilter, TheKernelsSrgbDecodeOfEveryCodeIsCloseToTheFormula) {
+  alignas(64) std::array<std::int32_t, kLaneCount> codes;
+  for (int first = 0; first < 256; first += kLaneCount) {
+    for (int i = 0; i < kLaneCount; ++i) codes[i] = std::min(255, first + i);
+    const Lanes lanes = detail::srgbDecodeLanes<Lanes>(LaneInts(codes.data(), stdx::vector_aligned));
+    for (int i = 0; i < kLaneCount; ++i) {
+      const float one = detail::srgbDecodeLanes<float>(codes[i]);
+      const double c = codes[i] / 255.0, exact = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+      EXPECT_NEAR(one, exact, 1.5e-7) << "code " << codes[i];
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(one), std::bit_cast<std::uint32_t>(lanes[i])) << "code " << codes[i];
+    }
+  }
+  EXPECT_EQ(detail::srgbDecodeLanes<float>(0), 0.0f);
+  EXPECT_NEAR(detail::srgbDecodeLanes<float>(255), 1.0f, 1e-7f);
 }
 
 TEST(TextureFilter, SrgbDecodesBeforeFiltering) {
