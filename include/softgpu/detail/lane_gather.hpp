@@ -1,7 +1,7 @@
 // Per-lane helpers of the texture kernels, generic over the lane type F (float or Lanes):
 // the matching 32-bit integer type, conversions, "generate" (one scalar function call per
-// lane) and the gathers of 32-bit words and table entries at per-lane addresses (one
-// hardware gather instruction with AVX-512 or AVX2).
+// lane) and the gather of 32-bit words at per-lane addresses (one hardware gather
+// instruction with AVX-512 or AVX2).
 #pragma once
 
 #include <bit>
@@ -64,19 +64,6 @@ template <class F> IntT<F> gatherWords(const std::byte* base, const IntT<F>& byt
     std::memcpy(&w, base + laneOf(byteOffset, i), 4);
     return w;
   });
-}
-
-/// table[index] per lane.
-template <class F> F gatherTable(const float* table, const IntT<F>& index) {
-#if defined(__AVX512F__)
-  if constexpr (kIsLanes<F> && sizeof(F) == sizeof(__m512))
-    return std::bit_cast<F>(_mm512_i32gather_ps(std::bit_cast<__m512i>(index), table, 4));
-#endif
-#if defined(__AVX2__)
-  if constexpr (kIsLanes<F> && sizeof(F) == sizeof(__m256))
-    return std::bit_cast<F>(_mm256_i32gather_ps(table, std::bit_cast<__m256i>(index), 4));
-#endif
-  return generate<F>([&](int i) { return table[laneOf(index, i)]; });
 }
 
 /// The largest lane value (the value itself for a scalar).

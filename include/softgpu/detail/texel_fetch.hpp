@@ -7,7 +7,6 @@
 #include <array>
 #include <bit>
 #include <cmath>
-#include <cstring>
 
 #include "softgpu/detail/lane_gather.hpp"
 #include "softgpu/format.hpp"
@@ -21,7 +20,8 @@ namespace softgpu::detail {
 /// 10 in x = (2c - a - b) / (b - a) over [a, b] = [0.04045, 1] (Chebyshev interpolation of
 /// ((c + 0.055) / 1.055)^2.4, in powers of x), evaluated by fused multiply-adds so that one
 /// fragment and SIMD lanes get the same bits. Its error is at most 1.4e-7 over the 256 codes
-/// (tested); a table lookup per channel and texel (gathers) took a fifth longer per sample.
+/// (tested). A 256-entry table would be exact, but its lookups are gathers, three per texel:
+/// trilinear samples took 40% longer with it (docs/textures.md).
 template <class F> F srgbDecodeLanes(const IntT<F>& value) {
   static constexpr float kPower[11] = {0.233240902f,    0.466891825f,   0.272592038f,    0.0303047132f,
                                        -0.00378626329f, 0.00106480822f, -0.000399643381f, 4.94144369e-05f,
