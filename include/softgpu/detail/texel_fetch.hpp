@@ -11,6 +11,7 @@
 #include "softgpu/detail/lane_gather.hpp"
 #include "softgpu/format.hpp"
 #include "softgpu/math/vec.hpp"
+#include "softgpu/sampler.hpp"
 #include "softgpu/texture.hpp"
 
 namespace softgpu::detail {
@@ -65,6 +66,25 @@ template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const I
   l.height = toFloat<F>(generate<I>([&](int i) { return t.height[laneOf(level, i)]; }));
   l.depth = toFloat<F>(generate<I>([&](int i) { return t.depth[laneOf(level, i)]; }));
   return l;
+}
+
+/// Vulkan "Level-of-Detail Operation", level selection from the clamped LOD: the level d of
+/// mipmapMode Nearest (blend 0), or the levels d_hi = floor(d') and d_lo = min(d_hi + 1, q) of
+/// Linear and the weight of d_lo.
+template <class F> struct MipLevels {
+  IntT<F> hi, lo;
+  F blend;
+};
+
+template <class F> MipLevels<F> selectLevels(MipmapMode mode, int levels, const F& clampedLod) {
+  const float q = static_cast<float>(levels - 1);
+  const F dPrime = safeClamp(clampedLod, 0.0f, q);
+  if (mode == MipmapMode::Nearest) {
+    const IntT<F> d = toInt(select(dPrime <= F(0.5f), F(0.0f), ceilLanes(dPrime + F(0.5f)) - F(1.0f)));
+    return {d, d, F(0.0f)};
+  }
+  const F dHi = floor(dPrime);
+  return {toInt(dHi), toInt(min(dHi + F(1.0f), F(q))), dPrime - dHi};
 }
 
 /// Byte offset (from Texture::data()) of texel (x, y) of slice `slice`; coordinates are in range.

@@ -102,23 +102,14 @@ vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, co
   const Texture& tex = *st.texture();
   const SamplerState& s = st.sampler();
   const bool srgb = tex.format() == Format::RGBA8_SRGB;
-  const float q = static_cast<float>(tex.levels() - 1);
-  const F dPrime = safeClamp(clampedLod, 0.0f, q);
-  if (s.mipmapMode == MipmapMode::Nearest) {
-    const F d = select(dPrime <= F(0.5f), F(0.0f), ceilLanes(dPrime + F(0.5f)) - F(1.0f));
-    const LevelLanes<F> level = gatherLevel<F>(tex.levelTable(), toInt(d));
-    return filterFootprint(readFootprint(tex, s, level, coord.x, coord.y), srgb);
-  }
-  const F dHi = floor(dPrime);
-  const F delta = dPrime - dHi;
-  const LevelLanes<F> hiLevel = gatherLevel<F>(tex.levelTable(), toInt(dHi));
-  const Footprint<F> hiTaps = readFootprint(tex, s, hiLevel, coord.x, coord.y);
-  if (!any(delta > F(0.0f))) return filterFootprint(hiTaps, srgb);
-  const LevelLanes<F> loLevel = gatherLevel<F>(tex.levelTable(), toInt(min(dHi + F(1.0f), F(q))));
-  const Footprint<F> loTaps = readFootprint(tex, s, loLevel, coord.x, coord.y);
+  const MipLevels<F> m = selectLevels(s.mipmapMode, tex.levels(), clampedLod);
+  const Footprint<F> hiTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.hi), coord.x, coord.y);
+  if (!any(m.blend > F(0.0f))) return filterFootprint(hiTaps, srgb);
+  // Both levels' texels are read before either is filtered, so their gathers overlap.
+  const Footprint<F> loTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.lo), coord.x, coord.y);
   const vec4T<F> hi = filterFootprint(hiTaps, srgb);
   const vec4T<F> lo = filterFootprint(loTaps, srgb);
-  return hi + (lo - hi) * delta;
+  return hi + (lo - hi) * m.blend;
 }
 
 }  // namespace softgpu::detail

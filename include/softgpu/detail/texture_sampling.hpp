@@ -289,22 +289,14 @@ template <class F, int Dims>
 /// Vulkan "Level-of-Detail Operation" (level selection) and the blend of two levels.
 template <class F, int Dims> vec4T<F> sampleWithLod(const SampledTexture& st, const SampleRequest<F>& r, const LodResult<F>& lod) {
   const SamplerState& s = st.sampler();
-  const float q = static_cast<float>(st.texture()->levels() - 1);
   const Mask<F> magnified = lod.clamped <= F(0.0f);
   const Mask<F> linear = select(magnified, F(s.magFilter == Filter::Linear ? 1.0f : 0.0f),
                                 F(s.minFilter == Filter::Linear ? 1.0f : 0.0f)) > F(0.5f);
-  const F dPrime = safeClamp(lod.clamped, 0.0f, q);
-  if (s.mipmapMode == MipmapMode::Nearest) {
-    const F d = select(dPrime <= F(0.5f), F(0.0f), ceilLanes(dPrime + F(0.5f)) - F(1.0f));
-    return sampleLevel<F, Dims>(st, toInt(d), r, lod, linear);
-  }
-  const F dHi = floor(dPrime);
-  const F dLo = min(dHi + F(1.0f), F(q));
-  const F delta = dPrime - dHi;
-  const vec4T<F> hi = sampleLevel<F, Dims>(st, toInt(dHi), r, lod, linear);
-  if (!any(delta > F(0.0f))) return hi;
-  const vec4T<F> lo = sampleLevel<F, Dims>(st, toInt(dLo), r, lod, linear);
-  return hi + (lo - hi) * delta;
+  const MipLevels<F> m = selectLevels(s.mipmapMode, st.texture()->levels(), lod.clamped);
+  const vec4T<F> hi = sampleLevel<F, Dims>(st, m.hi, r, lod, linear);
+  if (!any(m.blend > F(0.0f))) return hi;
+  const vec4T<F> lo = sampleLevel<F, Dims>(st, m.lo, r, lod, linear);
+  return hi + (lo - hi) * m.blend;
 }
 
 /// Array layer of a coordinate: clamp(RNE(a), 0, layers - 1).

@@ -145,12 +145,14 @@ void TileMemory::clearInPlace(const AttachmentSet& target, const Rect& tile, con
   bool streamed = false;
   for (int a = 0; a < target.colorCount; ++a) {
     if (!target.color[a] || !clear.color[a] || store.color[a] != StoreOp::Store) continue;
-    clearRect(*target.color[a], tile, *clear.color[a], streams(*target.color[a]));
-    streamed |= streams(*target.color[a]);
+    const bool streaming = streams(*target.color[a]);
+    clearRect(*target.color[a], tile, *clear.color[a], streaming);
+    streamed |= streaming;
   }
   if (target.depth && store.depth == StoreOp::Store) {
-    clearDepthStencilRect(*target.depth, tile, clear, streams(*target.depth));
-    streamed |= streams(*target.depth);
+    const bool streaming = streams(*target.depth);
+    clearDepthStencilRect(*target.depth, tile, clear, streaming);
+    streamed |= streaming;
   }
   if (streamed) finishStreamingStores();
 }
