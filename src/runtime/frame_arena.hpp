@@ -58,6 +58,17 @@ class alignas(64) FrameArena {
     offset_ = m.offset;
   }
 
+  /// Prefetches for writing the `bytes` that start `ahead` bytes past the next allocation.
+  /// The arena's memory is reused every pass, and its lines were last read by whichever core
+  /// rendered the tiles: a store to such a line waits for that core to give it up (110 ns
+  /// between the two cores of our 2-vCPU machine, 22 ns from the core's own L3), so a writer
+  /// that allocates sequentially asks for the lines early.
+  void prefetchForWrite(std::size_t ahead, std::size_t bytes) const {
+    if (current_ == blocks_.size()) return;
+    const std::byte* next = blocks_[current_].memory.get() + offset_ + ahead;
+    for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(next + offset, 1);
+  }
+
   void reset() {
     current_ = 0;
     offset_ = 0;

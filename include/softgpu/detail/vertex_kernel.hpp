@@ -7,6 +7,9 @@
 
 namespace softgpu::detail {
 
+/// Vertices ahead of the one being shaded whose output lines are prefetched for writing.
+inline constexpr std::size_t kWritePrefetchVertices = 16;
+
 template <class S>
 void shadeVertices(const void* shaderObject, const VertexFetch& fetch, const std::uint32_t* vertexIndices,
                    std::size_t count, std::uint32_t instanceIndex, float* out, std::size_t stride) {
@@ -19,6 +22,10 @@ void shadeVertices(const void* shaderObject, const VertexFetch& fetch, const std
     VertexInput in{attributes, vertexIndex, instanceIndex};
     vec4 clipPosition{0.0f, 0.0f, 0.0f, 1.0f};
     float* dst = out + i * stride;
+    // The output was last read by other cores (the previous pass's primitive assembly): ask
+    // for its lines ahead of the stores (see FrameArena::prefetchForWrite).
+    __builtin_prefetch(dst + kWritePrefetchVertices * stride, 1);
+    __builtin_prefetch(dst + (kWritePrefetchVertices + 1) * stride - 1, 1);
     if constexpr (shaderWritesBuiltins<S>()) {
       VertexBuiltins builtins;
       const auto varyings = shader.vertex(in, clipPosition, builtins);

@@ -278,12 +278,31 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
   }
 }
 
+/// Triangles ahead of the one being assembled whose vertices are prefetched: a shaded vertex
+/// was written by whichever worker shaded its task, and a line another core wrote takes 110 ns
+/// to arrive here (22 ns from the core's own L3), about a triangle's whole setup time.
+constexpr std::uint32_t kPrefetchTriangles = 8;
+
+/// Prefetches the shaded vertex and the preparation of a sequence position.
+void prefetchVertex(const VertexSlots& slots, std::uint32_t position, const float* shaded, std::size_t stride,
+                    const VertexPrep* prep) {
+  const std::uint32_t slot = slots.slotOf[position];
+  __builtin_prefetch(shaded + slot * stride);
+  __builtin_prefetch(shaded + (slot + 1) * stride - 1);
+  __builtin_prefetch(prep + slot);
+}
+
+/// Bytes past the next record that setup prefetches for writing (FrameArena::prefetchForWrite):
+/// about four records ahead.
+constexpr std::size_t kRecordWritePrefetch = 1024;
+
 /// Clips, sets up and bins primitives into one chunk of the bins, in the chunk's arena.
 class PrimitiveProcessor {
  public:
   PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
+        recordBytes_(sizeof(RasterPrimitive) + 3 * sizeof(float) * static_cast<std::size_t>(floats_)),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
@@ -465,6 +484,7 @@ class PrimitiveProcessor {
   }
 
   RasterPrimitive* beginPrimitive() {
+    arena_.prefetchForWrite(kRecordWritePrefetch, recordBytes_);
     mark_ = arena_.mark();
     RasterPrimitive* prim = new (arena_.allocate<RasterPrimitive>()) RasterPrimitive;
     attributes_ = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
@@ -498,6 +518,7 @@ class PrimitiveProcessor {
   // an array of all chunks would make threads write neighbouring entries of one cache line.
   PipelineStatistics stats_;
   int floats_;
+  std::size_t recordBytes_;  ///< a record and its attributes
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
   std::uint32_t activePlanes_ = ~0u;  ///< clip planes in use (depth clamp drops near and far)
@@ -580,6 +601,9 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
                       case 2: processor.line(id, vertex(i0), vertex(i1)); break;
                       default:
                         if (prep) {
+                          for (std::uint32_t k = 0; k < 3; ++k)
+                            if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < d.count)
+                              prefetchVertex(slots, ahead, shaded, stride, prep);
                           const std::uint32_t s0 = slots.slotOf[i0], s1 = slots.slotOf[i1], s2 = slots.slotOf[i2];
                           processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
                                              prep[s0], prep[s1], prep[s2]);
