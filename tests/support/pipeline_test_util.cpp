@@ -98,8 +98,11 @@ std::vector<Vertex> toVertices(std::span<const WindowTriangle> triangles, int wi
 }
 
 std::vector<std::vector<std::uint8_t>> renderCoverageEach(Device& device, std::span<const WindowTriangle> triangles,
-                                                          int width, int height, std::vector<PipelineStatistics>* stats) {
-  const Pipeline<IdShader> pipeline = device.createPipeline<IdShader>(standardState());
+                                                          int width, int height, std::vector<PipelineStatistics>* stats,
+                                                          std::optional<Rect> scissor) {
+  PipelineState state = standardState();
+  state.scissor = scissor;
+  const Pipeline<IdShader> pipeline = device.createPipeline<IdShader>(state);
   const Buffer buffer = Buffer::fromVector(toVertices(triangles, width, height));
   std::vector<std::unique_ptr<Image>> images;
   CommandBuffer cb;

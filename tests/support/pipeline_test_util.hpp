@@ -189,10 +189,12 @@ std::vector<Vertex> toVertices(std::span<const WindowTriangle> triangles, int wi
 
 /// The coverage of each triangle rendered alone (one pass and one R32F image per triangle,
 /// all in one submission) by `device`: masks[i][y * width + x] = 1 where triangle i made a
-/// fragment. `stats`, when given, receives each triangle's draw statistics.
+/// fragment. `stats`, when given, receives each triangle's draw statistics; `scissor`, when
+/// given, is the pipeline's scissor rectangle.
 std::vector<std::vector<std::uint8_t>> renderCoverageEach(Device& device, std::span<const WindowTriangle> triangles,
                                                           int width, int height,
-                                                          std::vector<PipelineStatistics>* stats = nullptr);
+                                                          std::vector<PipelineStatistics>* stats = nullptr,
+                                                          std::optional<Rect> scissor = std::nullopt);
 
 /// All triangles in one draw (TriangleList, IdShader): per pixel 0 or 1 + the primitiveId of
 /// the last triangle that covered it.

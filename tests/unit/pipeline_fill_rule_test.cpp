@@ -429,6 +429,45 @@ TEST(PipelineFillRule, OddSizedTargetsMatchTheReference) {
   expectEachMatchesReference(sharedDevice(), tris, w, h, "37x23");
 }
 
+TEST(PipelineFillRule, TrianglesScissoredToAFewPixelsMatchTheReference) {
+  // A scissor of at most 4x4 pixels sends every triangle down the small-triangle path, which
+  // evaluates its window's edge values in 32-bit lanes: triangles of a few pixels, of
+  // hundreds, and of up to 16000 (vertices near the guard band's limit, so that an edge
+  // crossing the window has values past 32 bits there) must cover just the reference's
+  // pixels inside the scissor.
+  Rng rng(77);
+  int partial = 0;
+  for (int window = 0; window < 40; ++window) {
+    const int w = static_cast<int>(rng.range(1, 4)), h = static_cast<int>(rng.range(1, 4));
+    const Rect scissor{static_cast<int>(rng.range(0, kW - w)), static_cast<int>(rng.range(0, kH - h)), w, h};
+    const dvec2 center{scissor.x + w / 2.0, scissor.y + h / 2.0};
+    std::vector<WindowTriangle> tris;
+    for (int i = 0; i < 9; ++i) {
+      const double size = i < 3 ? 3.0 : i < 6 ? 200.0 : 8000.0;
+      WindowTriangle t;
+      for (auto& v : t.v) {
+        v = center + dvec2{rng.uniform(-size, size), rng.uniform(-size, size)};
+        v = {std::round(v.x * 256) / 256, std::round(v.y * 256) / 256};
+      }
+      tris.push_back(t);
+    }
+    const auto masks = renderCoverageEach(sharedDevice(), tris, kW, kH, nullptr, scissor);
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      auto want = referenceCoverage(tris[i], kW, kH);
+      int inside = 0;
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+          std::uint8_t& m = want[static_cast<std::size_t>(y) * kW + x];
+          if (x < scissor.x || x >= scissor.x + w || y < scissor.y || y >= scissor.y + h) m = 0;
+          inside += m;
+        }
+      partial += inside > 0 && inside < w * h;
+      ASSERT_EQ(masks[i], want) << "window " << window << ", triangle " << i << describeMaskDifference(masks[i], want, kW);
+    }
+  }
+  EXPECT_GT(partial, 20);  // edges must cross the windows, not only cover or miss them whole
+}
+
 TEST(PipelineFillRule, ArbitraryFloatVerticesSnapLikeTheReference) {
   // Clip positions that are arbitrary floats (not on the 1/256 grid). With w = 1 and a
   // 64 px target the window coordinate is float(x * 32 + 32) (the product is exact), which

@@ -66,9 +66,14 @@ void HierarchicalDepth::measure(Range& range, std::int32_t x, std::int32_t y) co
   const int rows = std::min(kBlockSize, tile_.y + tile_.height - y);
   // The block's texels in lanes; pixels outside the tile repeat the first one.
   alignas(64) float texels[kBlockSize * kBlockSize];
-  const float first = *reinterpret_cast<const float*>(depth_->texel(x, y));
-  if (columns < kBlockSize || rows < kBlockSize) std::fill_n(texels, kBlockSize * kBlockSize, first);
-  for (int r = 0; r < rows; ++r) std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * columns);
+  if (columns == kBlockSize && rows == kBlockSize) {
+    // The common whole block: rows of a constant size, copied inline rather than by memcpy calls.
+    for (int r = 0; r < kBlockSize; ++r)
+      std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * kBlockSize);
+  } else {
+    std::fill_n(texels, kBlockSize * kBlockSize, *reinterpret_cast<const float*>(depth_->texel(x, y)));
+    for (int r = 0; r < rows; ++r) std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * columns);
+  }
   Lanes nearest(texels, stdx::vector_aligned), farthest = nearest;
   auto nan = nearest != nearest;
   for (int i = kLaneCount; i < kBlockSize * kBlockSize; i += kLaneCount) {
