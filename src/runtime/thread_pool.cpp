@@ -16,8 +16,15 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::drain(int worker) {
-  for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) task_(context_, i, worker);
+void ThreadPool::drain(const Job& job, std::uint32_t generation, int worker) {
+  std::uint64_t claim = next_.load(std::memory_order_relaxed);
+  while ((claim >> 32) == generation && static_cast<int>(claim & 0xFFFFFFFFu) < job.count) {
+    if (!next_.compare_exchange_weak(claim, claim + 1, std::memory_order_relaxed)) continue;
+    job.task(job.context, static_cast<int>(claim & 0xFFFFFFFFu), worker);
+    // Release: the task's writes happen before run() sees its count reach zero.
+    if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_all();
+    claim = next_.load(std::memory_order_relaxed);
+  }
 }
 
 void ThreadPool::run(int count, Task task, void* context) {
@@ -25,35 +32,33 @@ void ThreadPool::run(int count, Task task, void* context) {
     for (int i = 0; i < count; ++i) task(context, i, 0);
     return;
   }
+  const Job job{task, context, count};
+  std::uint32_t generation;
   {
     std::lock_guard lock(mutex_);
-    task_ = task;
-    context_ = context;
-    count_ = count;
-    next_.store(0);
-    busy_ = static_cast<int>(workers_.size());
-    ++generation_;
+    job_ = job;
+    generation = ++generation_;
+    remaining_.store(count, std::memory_order_relaxed);
+    next_.store(std::uint64_t{generation} << 32, std::memory_order_relaxed);
   }
   wake_.notify_all();
-  drain(0);
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return busy_ == 0; });
+  drain(job, generation, 0);
+  for (int left = remaining_.load(std::memory_order_acquire); left != 0; left = remaining_.load(std::memory_order_acquire))
+    remaining_.wait(left, std::memory_order_acquire);
 }
 
 void ThreadPool::workerLoop(int worker) {
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;
   while (true) {
+    Job job;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
       if (stopping_) return;
       seen = generation_;
+      job = job_;
     }
-    drain(worker);
-    {
-      std::lock_guard lock(mutex_);
-      if (--busy_ == 0) done_.notify_one();
-    }
+    drain(job, seen, worker);
   }
 }
 

@@ -28,20 +28,30 @@ class ThreadPool {
 
  private:
   using Task = void (*)(void* context, int index, int worker);
+  struct Job {
+    Task task = nullptr;
+    void* context = nullptr;
+    int count = 0;
+  };
   void run(int count, Task task, void* context);
   void workerLoop(int worker);
-  void drain(int worker);
+  /// Runs tasks of the job while its generation's are left.
+  void drain(const Job& job, std::uint32_t generation, int worker);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  std::uint64_t generation_ = 0;
+  std::condition_variable wake_;
+  // Guarded by mutex_: the current job, its generation (one per run), and the stop flag.
+  Job job_;
+  std::uint32_t generation_ = 0;
   bool stopping_ = false;
-  Task task_ = nullptr;
-  void* context_ = nullptr;
-  int count_ = 0;
-  std::atomic<int> next_{0};
-  int busy_ = 0;
+  /// (generation << 32) | the next task index. A worker that wakes after its generation's
+  /// tasks are all taken finds another generation or no index left, and takes nothing.
+  std::atomic<std::uint64_t> next_{0};
+  /// Tasks of the current run not finished yet: run() returns when none is left, without
+  /// waiting for workers that never woke in time to take one (waking a sleeping vCPU here
+  /// takes 25-90 us, which every parallel loop paid before).
+  std::atomic<int> remaining_{0};
 };
 
 }  // namespace softgpu::detail

@@ -13,6 +13,7 @@
 #include "clipping.hpp"
 #include "primitive_assembly.hpp"
 #include "primitive_setup.hpp"
+#include "softgpu/detail/vertex_kernel.hpp"
 
 namespace softgpu::detail {
 
@@ -55,6 +56,9 @@ std::optional<std::uint32_t> restartIndexOf(const DrawInput& in) {
   return in.indices.type == IndexType::U16 ? 0xFFFFu : 0xFFFFFFFFu;
 }
 
+/// Entries ahead that the index scan's sequential writes prefetch for writing (four lines).
+constexpr std::uint32_t kWritePrefetchIndices = 64;
+
 /// Index positions (and dense-table entries) per task of the parallel index scan.
 constexpr std::uint32_t kIndicesPerTask = 1u << 16;
 
@@ -79,6 +83,7 @@ bool collectVerticesInParallel(const DrawInput& in, FrameArena& arena, ThreadPoo
     std::uint32_t lo = UINT32_MAX, hi = 0;
     for (std::uint32_t i = begin; i < end; ++i) {
       const std::uint32_t v = static_cast<std::uint32_t>(readIndex(in.indices, std::uint64_t(d.first) + i) + d.vertexOffset);
+      __builtin_prefetch(vertexOf + i + kWritePrefetchIndices, 1);  // see FrameArena::prefetchForWrite
       vertexOf[i] = v;
       lo = std::min(lo, v);
       hi = std::max(hi, v);
@@ -124,7 +129,10 @@ bool collectVerticesInParallel(const DrawInput& in, FrameArena& arena, ThreadPoo
   s.uniqueCount = firstSlot[rangeTasks];
   pool.parallelFor(tasks, [&](int task, int) {
     const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
-    for (std::uint32_t i = begin; i < end; ++i) s.slotOf[i] = table[vertexOf[i] - lo];
+    for (std::uint32_t i = begin; i < end; ++i) {
+      __builtin_prefetch(s.slotOf + i + kWritePrefetchIndices, 1);
+      s.slotOf[i] = table[vertexOf[i] - lo];
+    }
   });
   return true;
 }
@@ -260,6 +268,7 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
     const float* v = shaded + i * stride;
     const vec4 p{v[0], v[1], v[2], v[3]};
     VertexPrep& prep = out[i];
+    __builtin_prefetch(out + i + kWritePrefetchVertices, 1);  // as shadeVertices does for its output
     if (!finite(p)) {
       prep.code = VertexPrep::kNotFinite;
       continue;
