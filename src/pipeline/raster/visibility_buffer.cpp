@@ -64,8 +64,12 @@ void storeRows(const LaneInts& v, std::int32_t* row0, std::int32_t* row1) {
 }
 
 /// Deferring costs a second pass over the primitive's pixels; below this many pixels of
-/// bounds, its fragments are cheaper shaded at once (they still hide deferred ones).
-constexpr std::int64_t kMinDeferredArea = 32;
+/// bounds, its fragments are cheaper shaded at once (they still hide deferred ones). 64
+/// rather than 32: the bunny's triangles (bounds of about 20 pixels, 2% of their fragments
+/// hidden later) lost time deferred, while the textured cow's (about 120) and the ogre's
+/// gain as before (1-thread backend, alternating runs: bunny 20.7-22.6 -> 20.1-21.4 ms,
+/// cow 8.7-9.0 -> 8.7-8.9, ogre 16.1-16.7 -> 16.5; 96 made the cow and the ogre slower).
+constexpr std::int64_t kMinDeferredArea = 64;
 }  // namespace
 
 void VisibilityBuffer::begin(const Rect& tile) {
