@@ -292,10 +292,12 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
 /// to arrive here (22 ns from the core's own L3), about a triangle's whole setup time.
 constexpr std::uint32_t kPrefetchTriangles = 8;
 
-/// Prefetches the shaded vertex and the preparation of a sequence position.
+/// Prefetches the shaded vertex and the preparation of a sequence position (none for a
+/// restart index).
 void prefetchVertex(const VertexSlots& slots, std::uint32_t position, const float* shaded, std::size_t stride,
                     const VertexPrep* prep) {
   const std::uint32_t slot = slots.slotOf[position];
+  if (slot >= slots.uniqueCount) return;
   __builtin_prefetch(shaded + slot * stride);
   __builtin_prefetch(shaded + (slot + 1) * stride - 1);
   __builtin_prefetch(prep + slot);
