@@ -35,7 +35,7 @@ class ThreadPool {
   };
   void run(int count, Task task, void* context);
   void workerLoop(int worker);
-  /// Runs tasks of the job while its generation's are left.
+  /// Runs tasks of the job until its generation has none left to take.
   void drain(const Job& job, std::uint32_t generation, int worker);
 
   std::vector<std::thread> workers_;
@@ -49,8 +49,8 @@ class ThreadPool {
   /// tasks are all taken finds another generation or no index left, and takes nothing.
   std::atomic<std::uint64_t> next_{0};
   /// Tasks of the current run not finished yet: run() returns when none is left, without
-  /// waiting for workers that never woke in time to take one (waking a sleeping vCPU here
-  /// takes 25-90 us, which every parallel loop paid before).
+  /// waiting for workers that never woke in time to take one (waking a sleeping vCPU takes
+  /// 25-90 us in our VM, longer than many loops).
   std::atomic<int> remaining_{0};
 };
 

@@ -303,6 +303,11 @@ void prefetchVertex(const VertexSlots& slots, std::uint32_t position, const floa
   __builtin_prefetch(prep + slot);
 }
 
+/// What one binned primitive takes of its chunk's arena: its record and 3 x N attributes.
+std::size_t primitiveRecordBytes(int varyingFloats) {
+  return sizeof(RasterPrimitive) + 3 * sizeof(float) * static_cast<std::size_t>(varyingFloats);
+}
+
 /// Bytes past the next record that setup prefetches for writing (FrameArena::prefetchForWrite):
 /// about four records ahead.
 constexpr std::size_t kRecordWritePrefetch = 1024;
@@ -313,7 +318,7 @@ class PrimitiveProcessor {
   PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
-        recordBytes_(sizeof(RasterPrimitive) + 3 * sizeof(float) * static_cast<std::size_t>(floats_)),
+        recordBytes_(primitiveRecordBytes(floats_)),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
@@ -576,8 +581,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const std::uint32_t perChunk = primitivesPerChunk(groupPrimitives, target.pool.size());
   const int chunksPerGroup = static_cast<int>((groupPrimitives + perChunk - 1) / perChunk);
   PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunksPerGroup, 1));
-  // What one binned primitive takes of the chunk arenas: its record and 3 x N attributes.
-  const std::uint64_t recordBytes = sizeof(RasterPrimitive) + 3 * sizeof(float) * in.draw->kernels->varyingFloats;
+  const std::uint64_t recordBytes = primitiveRecordBytes(in.draw->kernels->varyingFloats);
 
   // Triangles of viewport 0 prepare their vertices once (with viewport indices written by the
   // shader, each triangle's viewport is known only at assembly).
