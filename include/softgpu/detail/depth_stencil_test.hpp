@@ -25,15 +25,15 @@ LaneMask depthStencilTestAllLanes(const PipelineState& state, const StencilOpSta
 /// depth/stencil attachment; returns the lanes that passed. `face` and `reference` are the
 /// primitive's stencil face state and reference. D32F without bounds keeps its own short path.
 inline LaneMask depthStencilTestLanes(const PipelineState& state, const StencilOpState& face, std::uint32_t reference,
-                                      Image* depthImage, const QuadBatch& batch, const Lanes& depth, LaneMask live) {
+                                      Image* depthImage, const QuadBatch& batch, const LaneLayout& layout,
+                                      const Lanes& depth, LaneMask live) {
   if (depthImage == nullptr) return live;
   const DepthState& ds = state.depth;
   const bool stencilOn = state.stencil.testEnable && hasStencil(depthImage->format());
   if (!ds.testEnable && !stencilOn && !state.depthBounds.testEnable) return live;
   if (depthImage->format() != Format::D32_FLOAT || state.depthBounds.testEnable)
     return depthStencilTestAllLanes(state, face, reference, *depthImage, batch, depth, live);
-  alignas(64) std::uint32_t stored[kLaneCount];
-  loadQuads(*depthImage, batch, stored);
+  const LaneInts stored = loadQuadWords(*depthImage, batch, layout);
   live = live && compareDepth(ds.compareOp, depth, std::bit_cast<Lanes>(stored));
   if (ds.writeEnable) {
     const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);

@@ -24,9 +24,8 @@ struct LaneGeometry {
   Lanes px, py, dx, dy, depth;
 
   LaneGeometry(const RasterPrimitive& prim, const LaneLayout& layout) {
-    const LaneInts xi(layout.x.data(), stdx::vector_aligned), yi(layout.y.data(), stdx::vector_aligned);
-    px = stdx::static_simd_cast<Lanes>(xi) + 0.5f;
-    py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
+    px = stdx::static_simd_cast<Lanes>(layout.x) + 0.5f;
+    py = stdx::static_simd_cast<Lanes>(layout.y) + 0.5f;
     dx = px - prim.refX;
     dy = py - prim.refY;
     depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
@@ -39,13 +38,12 @@ struct LaneGeometry {
 SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, const QuadBatch& batch, const AttachmentSet& attachments,
                                FragmentCounters& counters) {
   const LaneLayout layout(batch);
-  LaneMask live;
-  live.copy_from(layout.covered.data(), stdx::element_aligned);
+  LaneMask live = layout.covered;
   const LaneGeometry lanes(prim, layout);
   const DrawContext& draw = *prim.draw;
   const PipelineState& state = *draw.state;
   const StencilOpState& face = prim.frontFacing ? state.stencil.front : state.stencil.back;
-  live = depthStencilTestLanes(state, face, draw.stencilReference[prim.frontFacing ? 0 : 1], attachments.depth, batch,
+  live = depthStencilTestLanes(state, face, draw.stencilReference[prim.frontFacing ? 0 : 1], attachments.depth, batch, layout,
                                lanes.depth, live);
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   return live;
@@ -69,8 +67,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
   const PipelineState& state = *draw.state;
 
   const LaneLayout layout(batch);
-  LaneMask live;
-  live.copy_from(layout.covered.data(), stdx::element_aligned);
+  LaneMask live = layout.covered;
   const LaneGeometry geometry(prim, layout);
   const Lanes &px = geometry.px, &py = geometry.py, &dx = geometry.dx, &dy = geometry.dy;
   const Lanes& depth = geometry.depth;
@@ -81,7 +78,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
   // Early fragment tests (depth bounds, stencil, depth) when the shader can change neither
   // the depth nor the coverage; otherwise they run after it.
   if constexpr (kEarlyDepth && !kDepthResolved) {
-    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, depth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, depth, live);
     if (none(live)) return 0;
   }
 
@@ -92,7 +89,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
     live = live && !out.discarded;
     const Lanes finalDepth =
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
-    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, finalDepth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, finalDepth, live);
   }
   if constexpr (!kDepthResolved) counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return 0;

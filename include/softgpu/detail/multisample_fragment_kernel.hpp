@@ -36,9 +36,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
   const Lanes minDepth(prim.minDepth), maxDepth(prim.maxDepth);
 
   const LaneLayout layout(batch);
-  const LaneInts xi(layout.x.data(), stdx::vector_aligned), yi(layout.y.data(), stdx::vector_aligned);
-  const Lanes px = stdx::static_simd_cast<Lanes>(xi) + 0.5f;
-  const Lanes py = stdx::static_simd_cast<Lanes>(yi) + 0.5f;
+  const Lanes px = stdx::static_simd_cast<Lanes>(layout.x) + 0.5f;
+  const Lanes py = stdx::static_simd_cast<Lanes>(layout.y) + 0.5f;
   const Lanes dx = px - prim.refX, dy = py - prim.refY;
   const auto offsetOf = [&](int s) {
     return vec2{locations.at[s].x / 16.0f - 0.5f, locations.at[s].y / 16.0f - 0.5f};
@@ -57,7 +56,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
   }
   if (none(anyCovered)) return 0;
   LaneMask allWritten(true);
-  SamplePlanes planes(batch, layout, samples, rows);
+  SamplePlanes planes(batch, samples, rows);
 
   if (shadesPerSample(ms, samples)) {
     for (int s = 0; s < samples; ++s) {
@@ -70,7 +69,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       const Lanes depth = sampleDepth(o);
       LaneMask live = covered[s];
       if (early) {
-        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, depth, live);
+        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, depth, live);
         if (none(live)) {
           allWritten = LaneMask(false);
           continue;
@@ -83,7 +82,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
         live = live && !out.discarded;
         if (ms.alphaToCoverageEnable) live = live && alphaToCoverageLanes(out.color[0].w, s, samples);
         const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : depth;
-        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, finalDepth, live);
+        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, finalDepth, live);
       }
       counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
       if (any(live)) writeColorLanes(attachments, state, out, plane.batch, plane.layout, live);
@@ -100,7 +99,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
     for (int s = 0; s < samples; ++s) {
       if (none(covered[s])) continue;
       const SamplePlane& plane = planes[s];
-      covered[s] = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, sampleDepth(offsetOf(s)),
+      covered[s] = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, sampleDepth(offsetOf(s)),
                                   covered[s]);
       live = live || covered[s];
     }
@@ -121,7 +120,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       if (ms.alphaToCoverageEnable) m = m && alphaToCoverageLanes(out.color[0].w, s, samples);
       // A shader-written depth is the fragment's: the same for all of its samples.
       const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : sampleDepth(offsetOf(s));
-      m = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, finalDepth, m);
+      m = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, finalDepth, m);
     }
     passed = passed || m;
     allWritten = allWritten && m;

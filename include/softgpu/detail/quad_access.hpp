@@ -8,24 +8,35 @@
 #include <cstring>
 
 #include "softgpu/detail/fragment_batch.hpp"
+#include "softgpu/detail/lane_gather.hpp"
 #include "softgpu/math/lanes.hpp"
 
 namespace softgpu::detail {
 
-/// Pixel coordinates of the lanes of a batch; lanes past batch.count repeat quad 0 so that
-/// every lane computes finite values.
+/// Pixel coordinates and coverage of the lanes of a batch; lanes past batch.count repeat
+/// quad 0 so that every lane computes finite values. Built in registers from the batch's
+/// scalars: the rasterizer has just stored them one by one, and a vector load of values
+/// stored piecewise a moment ago waits for the stores to retire (no store forwarding).
 struct LaneLayout {
-  alignas(64) std::array<std::int32_t, kLaneCount> x{}, y{};
-  alignas(64) std::array<bool, kLaneCount> covered{};
+  LaneInts x, y;
+  LaneMask covered;
 
   explicit LaneLayout(const QuadBatch& batch) {
-    for (int lane = 0; lane < kLaneCount; ++lane) {
-      const int quad = lane / 4 < batch.count ? lane / 4 : 0;
-      const int corner = lane % 4;
-      x[lane] = batch.x[quad] + (corner & 1);
-      y[lane] = batch.y[quad] + (corner >> 1);
-      covered[lane] = lane / 4 < batch.count && ((batch.coverage[quad] >> corner) & 1);
+    const LaneInts quadOfLane([](auto lane) { return static_cast<std::int32_t>(lane) >> 2; });
+    const LaneInts cornerX([](auto lane) { return static_cast<std::int32_t>(lane) & 1; });
+    const LaneInts cornerY([](auto lane) { return (static_cast<std::int32_t>(lane) >> 1) & 1; });
+    const int count = std::clamp(batch.count, 0, kQuadsPerBatch);
+    LaneInts quadX(batch.x[0]), quadY(batch.y[0]);
+    std::uint64_t coverage = count > 0 ? batch.coverage[0] & 15u : 0;
+    for (int q = 1; q < count; ++q) {
+      const auto lanes = quadOfLane == q;
+      stdx::where(lanes, quadX) = batch.x[q];
+      stdx::where(lanes, quadY) = batch.y[q];
+      coverage |= std::uint64_t{batch.coverage[q] & 15u} << (4 * q);
     }
+    x = quadX + cornerX;
+    y = quadY + cornerY;
+    covered = laneMaskFromBits(coverage);
   }
 };
 
@@ -42,6 +53,15 @@ template <class Texel> void loadQuads(const Image& image, const QuadBatch& batch
     std::memcpy(out + 4 * q + 2, row + pitch, 2 * sizeof(Texel));
   }
   for (int lane = 4 * count; lane < kLaneCount; ++lane) out[lane] = 0;
+}
+
+/// The 32-bit texels (RGBA8, D32F) of every lane's pixel, read straight into lanes: a
+/// gather, for the same reason LaneLayout is built in registers. All quads of a batch lie in
+/// one tile, so their offsets from quad 0 fit 32 bits.
+inline LaneInts loadQuadWords(const Image& image, const QuadBatch& batch, const LaneLayout& layout) {
+  const LaneInts pitch(static_cast<std::int32_t>(image.rowPitch()));
+  const LaneInts offset = (layout.y - batch.y[0]) * pitch + ((layout.x - batch.x[0]) << 2);
+  return gatherWords<Lanes>(image.texel(batch.x[0], batch.y[0]), offset);
 }
 
 /// Writes the live lanes' texels back to their quads.

@@ -4,6 +4,7 @@
 // through a QuadBatch and its LaneLayout, so they run on a plane unchanged and lane-parallel.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -17,16 +18,10 @@ struct SamplePlane {
   QuadBatch batch;
   LaneLayout layout;
 
-  /// Plane `sample` of the batch whose pixel layout is `pixelLayout`; `rows`: the height of
-  /// one plane (AttachmentSet::height); `samples`: of the target.
-  SamplePlane(const QuadBatch& pixels, const LaneLayout& pixelLayout, int sample, int samples, int rows)
-      : batch(moved(pixels, sample, samples, rows)), layout(pixelLayout) {
-    const int offset = sample * rows;
-    for (int lane = 0; lane < kLaneCount; ++lane) {
-      layout.y[lane] += offset;
-      layout.covered[lane] = lane / 4 < batch.count && ((batch.coverage[lane / 4] >> (lane % 4)) & 1);
-    }
-  }
+  /// Plane `sample` of the batch; `rows`: the height of one plane (AttachmentSet::height);
+  /// `samples`: of the target.
+  SamplePlane(const QuadBatch& pixels, int sample, int samples, int rows)
+      : batch(moved(pixels, sample, samples, rows)), layout(batch) {}
 
  private:
   static QuadBatch moved(const QuadBatch& pixels, int sample, int samples, int rows) {
@@ -49,27 +44,23 @@ struct SamplePlane {
 
 /// The lanes of the batch whose pixel has sample `sample` covered.
 inline LaneMask sampleLanes(const QuadBatch& pixels, int sample, int samples) {
-  alignas(64) std::array<bool, kLaneCount> covered{};
-  for (int lane = 0; lane < 4 * pixels.count && lane < kLaneCount; ++lane)
-    covered[lane] = (SamplePlane::sampleCoverage(pixels, lane / 4, sample, samples) >> (lane % 4)) & 1;
-  LaneMask m;
-  m.copy_from(covered.data(), stdx::element_aligned);
-  return m;
+  std::uint64_t bits = 0;
+  for (int q = 0; q < std::min(pixels.count, kQuadsPerBatch); ++q)
+    bits |= std::uint64_t{SamplePlane::sampleCoverage(pixels, q, sample, samples) & 15u} << (4 * q);
+  return laneMaskFromBits(bits);
 }
 
 /// The sample planes of one batch, each built on first use.
 class SamplePlanes {
  public:
-  SamplePlanes(const QuadBatch& pixels, const LaneLayout& layout, int samples, int rows)
-      : pixels_(pixels), layout_(layout), samples_(samples), rows_(rows) {}
+  SamplePlanes(const QuadBatch& pixels, int samples, int rows) : pixels_(pixels), samples_(samples), rows_(rows) {}
   const SamplePlane& operator[](int sample) {
-    if (!planes_[sample]) planes_[sample].emplace(pixels_, layout_, sample, samples_, rows_);
+    if (!planes_[sample]) planes_[sample].emplace(pixels_, sample, samples_, rows_);
     return *planes_[sample];
   }
 
  private:
   const QuadBatch& pixels_;
-  const LaneLayout& layout_;
   int samples_, rows_;
   std::array<std::optional<SamplePlane>, kMaxSamples> planes_{};
 };

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <bitset>
 #include <cstdint>
 // GCC 12's AVX-512 intrinsics fill unused operands with a deliberately self-initialized value
 // that -Wuninitialized reports wherever they are inlined, e.g. in every sqrt of a Lanes (GCC
@@ -81,6 +82,12 @@ template <class T, class Abi> bool none(const stdx::simd_mask<T, Abi>& m) { retu
 /// TS has none, and this one compiles to a single mask move.
 template <class T, class Abi> std::uint64_t laneBits(const stdx::simd_mask<T, Abi>& m) {
   return m.__to_bitset().to_ullong();
+}
+
+/// The mask whose lane i is bit i of `bits`: the inverse of laneBits (a single mask move
+/// with AVX-512).
+inline LaneMask laneMaskFromBits(std::uint64_t bits) {
+  return LaneMask::__from_bitset(std::bitset<kLaneCount>(bits));
 }
 
 // --- shared ----------------------------------------------------------------------------
