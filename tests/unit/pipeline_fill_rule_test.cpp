@@ -430,15 +430,18 @@ TEST(PipelineFillRule, OddSizedTargetsMatchTheReference) {
 }
 
 TEST(PipelineFillRule, TrianglesScissoredToAFewPixelsMatchTheReference) {
-  // A scissor of at most 4x4 pixels sends every triangle down the small-triangle path, which
-  // evaluates its window's edge values in 32-bit lanes: triangles of a few pixels, of
-  // hundreds, and of up to 16000 (vertices near the guard band's limit, so that an edge
-  // crossing the window has values past 32 bits there) must cover just the reference's
-  // pixels inside the scissor.
+  // A scissor of at most 8x8 pixels (fewer than 64) sends every triangle down a small-triangle
+  // path: up to 4x4 pixels tested one by one, above that in one 8x8 window of 32-bit lanes.
+  // Triangles of a few pixels, of hundreds, and of up to 16000 (vertices near the guard band's
+  // limit, so that an edge crossing the window has values past 32 bits there, which the
+  // window path must leave to the block path) must cover just the reference's pixels inside
+  // the scissor.
   Rng rng(77);
   int partial = 0;
-  for (int window = 0; window < 40; ++window) {
-    const int w = static_cast<int>(rng.range(1, 4)), h = static_cast<int>(rng.range(1, 4));
+  for (int window = 0; window < 80; ++window) {
+    const int span = window % 2 == 0 ? 4 : 8;  // both paths, alternately
+    const int w = static_cast<int>(rng.range(1, span));
+    const int h = w == 8 ? static_cast<int>(rng.range(1, 7)) : static_cast<int>(rng.range(1, span));
     const Rect scissor{static_cast<int>(rng.range(0, kW - w)), static_cast<int>(rng.range(0, kH - h)), w, h};
     const dvec2 center{scissor.x + w / 2.0, scissor.y + h / 2.0};
     std::vector<WindowTriangle> tris;
@@ -465,7 +468,7 @@ TEST(PipelineFillRule, TrianglesScissoredToAFewPixelsMatchTheReference) {
       ASSERT_EQ(masks[i], want) << "window " << window << ", triangle " << i << describeMaskDifference(masks[i], want, kW);
     }
   }
-  EXPECT_GT(partial, 20);  // edges must cross the windows, not only cover or miss them whole
+  EXPECT_GT(partial, 40);  // edges must cross the windows, not only cover or miss them whole
 }
 
 TEST(PipelineFillRule, ArbitraryFloatVerticesSnapLikeTheReference) {

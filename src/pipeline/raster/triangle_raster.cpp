@@ -1,9 +1,11 @@
 // Triangle coverage by integer edge functions with the fill rule folded into the constant
 // (see RasterPrimitive::edgeC), over 8x8 blocks: a block all outside one edge is skipped, a
 // block inside all three edges is accepted whole, the rest are tested pixel by pixel, in
-// SIMD lanes where the edge values of a block fit 32 bits.
+// SIMD lanes where the edge values of a block fit 32 bits. Small triangles skip the blocks:
+// their few pixels are tested at once, one by one or in one 8x8 window of lanes.
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 
 #include "block_coverage.hpp"
 #include "rasterizers.hpp"
@@ -41,6 +43,53 @@ void rasterizeSmallTriangle(const RasterPrimitive& t, std::int32_t minX, std::in
       if (masks[row][column]) emitter.emitBlock(bx0 + column * kBlockSize, by0 + row * kBlockSize, masks[row][column]);
 }
 
+/// Triangles whose bounds span at most this many pixels per axis, and fewer pixels than Hi-Z
+/// asks for (HierarchicalDepth::appliesTo), may take the window path.
+constexpr std::int32_t kWindowSpan = kBlockSize;
+
+/// The part of `window` (bit 8 * row + column for the pixel at (column, row) from the window's
+/// origin) that falls in each of the at most 2x2 tile-aligned blocks, for a window origin at
+/// (ox, oy) within its first block: [0] and [1] the upper blocks, [2] and [3] the lower ones.
+void splitWindow(BlockMask window, int ox, int oy, BlockMask (&blocks)[4]) {
+  constexpr BlockMask kColumns = 0x0101010101010101ull;  // column 0 of every row
+  const BlockMask stays = kColumns * ((1u << (kBlockSize - ox)) - 1);  // columns left in the first block
+  // Masked first, so that no bit crosses into the next row when shifted along it.
+  const BlockMask left = (window & stays) << ox;
+  const BlockMask right = ox == 0 ? 0 : (window & ~stays) >> (kBlockSize - ox);
+  const int down = kBlockSize * oy;
+  blocks[0] = left << down;
+  blocks[1] = right << down;
+  blocks[2] = oy == 0 ? 0 : left >> (kPixelsPerBlock - down);
+  blocks[3] = oy == 0 ? 0 : right >> (kPixelsPerBlock - down);
+}
+
+/// A triangle whose pixels within the tile fit one 8x8 window at its (clipped) bounds' corner,
+/// tested in 32-bit lanes as a block is, then split into the blocks it covers and emitted in the
+/// block path's order with the same masks. Returns false, having emitted nothing, when edge
+/// values in the window do not fit 32 bits (a large triangle scissored to a few pixels).
+bool rasterizeWindow(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY, std::int32_t maxX,
+                     std::int32_t maxY, QuadEmitter& emitter) {
+  const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
+  const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
+  std::int64_t origin[3];
+  const std::int64_t sx = minX * kSampleStep + kSampleOffset, sy = minY * kSampleStep + kSampleOffset;
+  for (int e = 0; e < 3; ++e) {
+    origin[e] = t.edgeA[e] * sx + t.edgeB[e] * sy + t.edgeC[e];
+    const std::int64_t reach = (std::abs(stepX[e]) + std::abs(stepY[e])) * (kBlockSize - 1);
+    if (std::abs(origin[e]) + reach >= (std::int64_t{1} << 31)) return false;
+  }
+  BlockOffsets offsets;
+  makeOffsets(stepX, stepY, offsets);
+  const bool crosses[3] = {true, true, true};
+  const BlockMask window = coverLanes(origin, crosses, offsets) & rectangleMask(0, 0, 0, 0, maxX - minX, maxY - minY);
+  const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
+  BlockMask blocks[4];
+  splitWindow(window, minX - bx0, minY - by0, blocks);
+  for (int b = 0; b < 4; ++b)
+    if (blocks[b]) emitter.emitBlock(bx0 + (b & 1) * kBlockSize, by0 + (b >> 1) * kBlockSize, blocks[b]);
+  return true;
+}
+
 }  // namespace
 
 void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
@@ -51,6 +100,11 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
   static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
   if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)
     return rasterizeSmallTriangle(t, minX, minY, maxX, maxY, emitter);
+  static_assert(kWindowSpan <= kBlockSize);
+  if (t.maxX - t.minX < kWindowSpan && t.maxY - t.minY < kWindowSpan &&
+      std::int64_t(t.maxX - t.minX + 1) * (t.maxY - t.minY + 1) < kPixelsPerBlock &&
+      rasterizeWindow(t, minX, minY, maxX, maxY, emitter))
+    return;
   const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
   const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
   const std::int64_t span = kBlockSize - 1;
