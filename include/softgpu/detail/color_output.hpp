@@ -65,8 +65,7 @@ inline void writeRgba8Lanes(Image& image, bool srgb, const vec4T<Lanes>& c, cons
                             const LaneMask& live) {
   const auto encodeRgb = [srgb](const Lanes& v) { return srgb ? srgbEncodeLanes(v) : unorm8Lanes(v); };
   const LaneInts packed = encodeRgb(c.x) | (encodeRgb(c.y) << 8) | (encodeRgb(c.z) << 16) | (unorm8Lanes(c.w) << 24);
-  const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(packed);
-  storeQuads(image, batch, texels.data(), live);
+  storeQuadWords(image, batch, packed, live);
 }
 
 /// Writes the fragment outputs of the live lanes to every color attachment. out.color1 is

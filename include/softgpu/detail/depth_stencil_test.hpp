@@ -36,8 +36,7 @@ inline LaneMask depthStencilTestLanes(const PipelineState& state, const StencilO
   const LaneInts stored = loadQuadWords(*depthImage, batch, layout);
   live = live && compareDepth(ds.compareOp, depth, std::bit_cast<Lanes>(stored));
   if (ds.writeEnable) {
-    const auto values = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(depth);
-    storeQuads(*depthImage, batch, values.data(), live);
+    storeQuadWords(*depthImage, batch, std::bit_cast<LaneInts>(depth), live);
   }
   return live;
 }

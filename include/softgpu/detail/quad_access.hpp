@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -55,10 +56,31 @@ template <class Texel> void loadQuads(const Image& image, const QuadBatch& batch
   for (int lane = 4 * count; lane < kLaneCount; ++lane) out[lane] = 0;
 }
 
-/// The 32-bit texels (RGBA8, D32F) of every lane's pixel, read straight into lanes: a
-/// gather, for the same reason LaneLayout is built in registers. All quads of a batch lie in
-/// one tile, so their offsets from quad 0 fit 32 bits.
+/// The 32-bit texels (RGBA8, D32F) of every lane's pixel, read straight into lanes rather
+/// than through memory, for the same reason LaneLayout is built in registers: two 64-bit
+/// loads per quad with AVX-512 (lanes past the batch read 0), otherwise a gather (lanes past
+/// the batch read quad 0). All quads of a batch lie in one tile, so the gather's offsets from
+/// quad 0 fit 32 bits.
 inline LaneInts loadQuadWords(const Image& image, const QuadBatch& batch, const LaneLayout& layout) {
+#if defined(__AVX512F__)
+  if constexpr (kLaneCount == 16) {
+    const std::size_t pitch = image.rowPitch();
+    const auto quad = [&](int q) {
+      const std::byte* top = image.texel(batch.x[q], batch.y[q]);
+      const __m128i upper = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(top));
+      return _mm_castpd_si128(_mm_loadh_pd(_mm_castsi128_pd(upper), reinterpret_cast<const double*>(top + pitch)));
+    };
+    __m512i v = _mm512_setzero_si512();
+    switch (batch.count) {
+      default: v = _mm512_inserti32x4(v, quad(3), 3); [[fallthrough]];
+      case 3: v = _mm512_inserti32x4(v, quad(2), 2); [[fallthrough]];
+      case 2: v = _mm512_inserti32x4(v, quad(1), 1); [[fallthrough]];
+      case 1: v = _mm512_inserti32x4(v, quad(0), 0); [[fallthrough]];
+      case 0: break;
+    }
+    return LaneInts(v);
+  }
+#endif
   const LaneInts pitch(static_cast<std::int32_t>(image.rowPitch()));
   const LaneInts offset = (layout.y - batch.y[0]) * pitch + ((layout.x - batch.x[0]) << 2);
   return gatherWords<Lanes>(image.texel(batch.x[0], batch.y[0]), offset);
@@ -82,6 +104,34 @@ void storeQuads(Image& image, const QuadBatch& batch, const Texel* values, const
       if (quad & (1u << corner))
         std::memcpy(row + (corner >> 1) * pitch + (corner & 1) * sizeof(Texel), values + 4 * q + corner, sizeof(Texel));
   }
+}
+
+/// storeQuads of 32-bit texels from lanes: with AVX-512, two masked stores per quad (its
+/// upper and its lower pair), with no branch on the coverage.
+inline void storeQuadWords(Image& image, const QuadBatch& batch, const LaneInts& values, const LaneMask& live) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (kLaneCount == 16) {
+    const std::size_t pitch = image.rowPitch();
+    const __m512i v = static_cast<__m512i>(values);
+    const auto bits = static_cast<unsigned>(laneBits(live));
+    const auto quad = [&](int q, __m128i texels) {
+      const auto corners = static_cast<__mmask8>((bits >> (4 * q)) & 15u);
+      std::byte* top = image.texel(batch.x[q], batch.y[q]);
+      _mm_mask_storeu_epi32(top, corners & 3, texels);
+      _mm_mask_storeu_epi32(top + pitch, corners >> 2, _mm_unpackhi_epi64(texels, texels));
+    };
+    switch (batch.count) {
+      default: quad(3, _mm512_extracti32x4_epi32(v, 3)); [[fallthrough]];
+      case 3: quad(2, _mm512_extracti32x4_epi32(v, 2)); [[fallthrough]];
+      case 2: quad(1, _mm512_extracti32x4_epi32(v, 1)); [[fallthrough]];
+      case 1: quad(0, _mm512_castsi512_si128(v)); [[fallthrough]];
+      case 0: break;
+    }
+    return;
+  }
+#endif
+  const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(values);
+  storeQuads(image, batch, texels.data(), live);
 }
 
 }  // namespace softgpu::detail
