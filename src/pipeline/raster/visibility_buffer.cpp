@@ -119,6 +119,16 @@ std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const Atta
 }
 
 void VisibilityBuffer::record(const QuadBatch& batch, std::uint64_t lanes, std::uint32_t owner) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  // Two masked stores per quad (its upper and its lower pair), with no branch on the coverage.
+  const __m128i ids = _mm_set1_epi32(static_cast<int>(owner));
+  for (int q = 0; q < batch.count; ++q) {
+    const auto quad = static_cast<__mmask8>((lanes >> (4 * q)) & 15u);
+    std::uint32_t* top = &ownerAt(batch.x[q], batch.y[q]);
+    _mm_mask_storeu_epi32(top, quad & 3, ids);
+    _mm_mask_storeu_epi32(top + stride_, quad >> 2, ids);
+  }
+#else
   for (int q = 0; q < batch.count; ++q) {
     const unsigned quad = (lanes >> (4 * q)) & 15u;
     if (quad == 0) continue;
@@ -130,6 +140,7 @@ void VisibilityBuffer::record(const QuadBatch& batch, std::uint64_t lanes, std::
     for (int corner = 0; corner < 4; ++corner)
       if (quad & (1u << corner)) top[(corner >> 1) * stride_ + (corner & 1)] = owner;
   }
+#endif
 }
 
 void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, std::int32_t y, std::uint64_t mask,
