@@ -43,8 +43,8 @@ SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, cons
   const DrawContext& draw = *prim.draw;
   const PipelineState& state = *draw.state;
   const StencilOpState& face = prim.frontFacing ? state.stencil.front : state.stencil.back;
-  live = depthStencilTestLanes(state, face, draw.stencilReference[prim.frontFacing ? 0 : 1], attachments.depth, batch, layout,
-                               lanes.depth, live);
+  live = depthStencilTestLanes(state, face, draw.stencilReference[prim.frontFacing ? 0 : 1], attachments.depth, batch,
+                               layout, lanes.depth, live);
   counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   return live;
 }
@@ -89,7 +89,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
     live = live && !out.discarded;
     const Lanes finalDepth =
         shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
-    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, finalDepth, live);
+    live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, finalDepth,
+                                 live);
   }
   if constexpr (!kDepthResolved) counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
   if (none(live)) return 0;

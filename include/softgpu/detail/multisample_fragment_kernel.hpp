@@ -69,7 +69,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       const Lanes depth = sampleDepth(o);
       LaneMask live = covered[s];
       if (early) {
-        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, depth, live);
+        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout,
+                                     depth, live);
         if (none(live)) {
           allWritten = LaneMask(false);
           continue;
@@ -82,7 +83,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
         live = live && !out.discarded;
         if (ms.alphaToCoverageEnable) live = live && alphaToCoverageLanes(out.color[0].w, s, samples);
         const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : depth;
-        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, finalDepth, live);
+        live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout,
+                                     finalDepth, live);
       }
       counters.depthTestPasses += static_cast<std::uint64_t>(stdx::popcount(live));
       if (any(live)) writeColorLanes(attachments, state, out, plane.batch, plane.layout, live);
@@ -99,8 +101,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
     for (int s = 0; s < samples; ++s) {
       if (none(covered[s])) continue;
       const SamplePlane& plane = planes[s];
-      covered[s] = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, sampleDepth(offsetOf(s)),
-                                  covered[s]);
+      covered[s] = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch,
+                                         plane.layout, sampleDepth(offsetOf(s)), covered[s]);
       live = live || covered[s];
     }
     if (none(live)) return 0;
@@ -120,7 +122,8 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       if (ms.alphaToCoverageEnable) m = m && alphaToCoverageLanes(out.color[0].w, s, samples);
       // A shader-written depth is the fragment's: the same for all of its samples.
       const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : sampleDepth(offsetOf(s));
-      m = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout, finalDepth, m);
+      m = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout,
+                                finalDepth, m);
     }
     passed = passed || m;
     allWritten = allWritten && m;

@@ -4,8 +4,8 @@
 // functions here give both a common spelling (select, min, max, sqrt, ...).
 #pragma once
 
-#include <cmath>
 #include <bitset>
+#include <cmath>
 #include <cstdint>
 // GCC 12's AVX-512 intrinsics fill unused operands with a deliberately self-initialized value
 // that -Wuninitialized reports wherever they are inlined, e.g. in every sqrt of a Lanes (GCC
