@@ -1,8 +1,9 @@
 // Forward against deferred shading under 1 to 1024 point lights (issue 6, "Render paths"):
 // an 8x8 grid of spheres on a plane at 1920x1080 through LitRenderer, both paths, every
 // light count; docs/performance.md has the crossover. Alternate the runs and take medians:
-//   build/bench/softgpu_bench --benchmark_filter=LitPath --benchmark_repetitions=5 \
+//   build/bench/softgpu_bench --benchmark_filter=LitPath --benchmark_repetitions=5
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+// (one command line).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>

@@ -106,25 +106,37 @@ void storeQuads(Image& image, const QuadBatch& batch, const Texel* values, const
   }
 }
 
-/// storeQuads of 32-bit texels from lanes: with AVX-512, two masked stores per quad (its
-/// upper and its lower pair), with no branch on the coverage.
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+/// The 32-bit values of one quad's lanes (corner 2 * dy + dx) stored as two masked pairs, the
+/// upper at `top` and the lower `pitch` bytes on; only the `corners` bits are written, with no
+/// branch on them.
+inline void storeQuadPairs(void* top, std::size_t pitch, __mmask8 corners, __m128i values) {
+  _mm_mask_storeu_epi32(top, corners & 3, values);
+  _mm_mask_storeu_epi32(static_cast<std::byte*>(top) + pitch, corners >> 2, _mm_unpackhi_epi64(values, values));
+}
+#endif
+
+/// storeQuads of 32-bit texels from lanes: with AVX-512, two masked stores per quad
+/// (storeQuadPairs).
 inline void storeQuadWords(Image& image, const QuadBatch& batch, const LaneInts& values, const LaneMask& live) {
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   if constexpr (kLaneCount == 16) {
     const std::size_t pitch = image.rowPitch();
     const __m512i v = static_cast<__m512i>(values);
     const auto bits = static_cast<unsigned>(laneBits(live));
+    // Zero-masked extracts, also for the low quad: the plain extract (and g++ 12's
+    // _mm512_castsi512_si128, built on it) fills an operand with a self-initialized value that
+    // g++ 12 reports as maybe uninitialized wherever it is inlined (GCC bug 105593).
+    constexpr auto kAllLanes = static_cast<__mmask8>(-1);
     const auto quad = [&](int q, __m128i texels) {
       const auto corners = static_cast<__mmask8>((bits >> (4 * q)) & 15u);
-      std::byte* top = image.texel(batch.x[q], batch.y[q]);
-      _mm_mask_storeu_epi32(top, corners & 3, texels);
-      _mm_mask_storeu_epi32(top + pitch, corners >> 2, _mm_unpackhi_epi64(texels, texels));
+      storeQuadPairs(image.texel(batch.x[q], batch.y[q]), pitch, corners, texels);
     };
     switch (batch.count) {
-      default: quad(3, _mm512_extracti32x4_epi32(v, 3)); [[fallthrough]];
-      case 3: quad(2, _mm512_extracti32x4_epi32(v, 2)); [[fallthrough]];
-      case 2: quad(1, _mm512_extracti32x4_epi32(v, 1)); [[fallthrough]];
-      case 1: quad(0, _mm512_castsi512_si128(v)); [[fallthrough]];
+      default: quad(3, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 3)); [[fallthrough]];
+      case 3: quad(2, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 2)); [[fallthrough]];
+      case 2: quad(1, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 1)); [[fallthrough]];
+      case 1: quad(0, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 0)); [[fallthrough]];
       case 0: break;
     }
     return;

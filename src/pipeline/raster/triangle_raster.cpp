@@ -67,10 +67,8 @@ void splitWindow(BlockMask window, int ox, int oy, BlockMask (&blocks)[4]) {
 /// tested in 32-bit lanes as a block is, then split into the blocks it covers and emitted in the
 /// block path's order with the same masks. Returns false, having emitted nothing, when edge
 /// values in the window do not fit 32 bits (a large triangle scissored to a few pixels).
-bool rasterizeWindow(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY, std::int32_t maxX,
-                     std::int32_t maxY, QuadEmitter& emitter) {
-  const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
-  const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
+bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], const std::int64_t (&stepY)[3],
+                     std::int32_t minX, std::int32_t minY, std::int32_t maxX, std::int32_t maxY, QuadEmitter& emitter) {
   std::int64_t origin[3];
   const std::int64_t sx = minX * kSampleStep + kSampleOffset, sy = minY * kSampleStep + kSampleOffset;
   for (int e = 0; e < 3; ++e) {
@@ -100,13 +98,13 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
   static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
   if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)
     return rasterizeSmallTriangle(t, minX, minY, maxX, maxY, emitter);
+  const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
+  const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
   static_assert(kWindowSpan <= kBlockSize);
   if (t.maxX - t.minX < kWindowSpan && t.maxY - t.minY < kWindowSpan &&
       std::int64_t(t.maxX - t.minX + 1) * (t.maxY - t.minY + 1) < kPixelsPerBlock &&
-      rasterizeWindow(t, minX, minY, maxX, maxY, emitter))
+      rasterizeWindow(t, stepX, stepY, minX, minY, maxX, maxY, emitter))
     return;
-  const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
-  const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
   const std::int64_t span = kBlockSize - 1;
   const bool lanes = offsetsFit32(stepX, stepY, span);
   BlockOffsets offsets;

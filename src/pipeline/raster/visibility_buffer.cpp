@@ -120,14 +120,10 @@ std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const Atta
 
 void VisibilityBuffer::record(const QuadBatch& batch, std::uint64_t lanes, std::uint32_t owner) {
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-  // Two masked stores per quad (its upper and its lower pair), with no branch on the coverage.
   const __m128i ids = _mm_set1_epi32(static_cast<int>(owner));
-  for (int q = 0; q < batch.count; ++q) {
-    const auto quad = static_cast<__mmask8>((lanes >> (4 * q)) & 15u);
-    std::uint32_t* top = &ownerAt(batch.x[q], batch.y[q]);
-    _mm_mask_storeu_epi32(top, quad & 3, ids);
-    _mm_mask_storeu_epi32(top + stride_, quad >> 2, ids);
-  }
+  for (int q = 0; q < batch.count; ++q)
+    storeQuadPairs(&ownerAt(batch.x[q], batch.y[q]), stride_ * sizeof(std::uint32_t),
+                   static_cast<__mmask8>((lanes >> (4 * q)) & 15u), ids);
 #else
   for (int q = 0; q < batch.count; ++q) {
     const unsigned quad = (lanes >> (4 * q)) & 15u;
