@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "softgpu/detail/kernel_inlining.hpp"
 #include "softgpu/texture_functions.hpp"
 
 namespace {
@@ -27,8 +28,9 @@ Texture makeTexture(TextureLayout layout) {
 }
 
 /// One frame: every quad of the screen, kLaneCount / 4 quads per batch along a tile row.
-// noinline: callgrind counts this function alone (--toggle-collect).
-[[gnu::noinline]] float sampleFrame(const SampledTexture& s, bool rotated, float scale) {
+// noinline: callgrind counts this function alone (--toggle-collect); flattened as the fragment
+// kernels are, so that texture() is inlined into the loop as it is into a shader.
+[[gnu::noinline]] SOFTGPU_FLATTEN float sampleFrame(const SampledTexture& s, bool rotated, float scale) {
   Lanes sum(0.0f);
   alignas(64) std::array<float, kLaneCount> dx{}, dy{};
   for (int lane = 0; lane < kLaneCount; ++lane) {

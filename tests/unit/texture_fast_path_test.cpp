@@ -111,6 +111,54 @@ TEST(TextureFastPath, GivesTheGeneralKernelsValues) {
   EXPECT_EQ(compared, 2 * 2 * 3 * 2 * 3 * 3 * 2);
 }
 
+// Lanes as a fragment batch has them: four 2x2 quads side by side or in a 2x2 square, one
+// footprint scale for all, so that every lane reads the same level. Their taps then usually lie
+// in a few 4x4 blocks, which the AVX-512 build reads whole (texel_block_window.hpp); at the
+// larger scales and across the edges of a repeating level they do not, and the gathers read them.
+TEST(TextureFastPath, BatchesOfNearbyQuadsGiveTheGeneralKernelsValues) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> coord(-1.0f, 2.0f), unit(0.0f, 1.0f);
+  int compared = 0;
+  for (Format format : {Format::RGBA8_UNORM, Format::RGBA8_SRGB})
+    for (const auto& size : {std::array{256, 256}, std::array{64, 32}, std::array{13, 7}, std::array{6, 300}}) {
+      const Texture tex = randomRgba8(format, size[0], size[1], TextureLayout::Tiled, true, static_cast<unsigned>(compared));
+      for (AddressMode mode : {AddressMode::Repeat, AddressMode::MirroredRepeat, AddressMode::ClampToEdge})
+        for (float texelsPerPixel : {0.3f, 1.0f, 1.7f, 3.0f, 6.0f})
+          for (bool square : {false, true})
+            for (int trial = 0; trial < 8; ++trial) {
+              SamplerState state;
+              state.addressModeU = state.addressModeV = mode;
+              const SampledTexture st(tex, Sampler(state));
+              // Pixel offsets of the lanes from the batch's corner, and the step of one pixel in
+              // u and v (texelsPerPixel texels of level 0), turned by a random angle.
+              const float angle = unit(rng) * 6.2831853f;
+              const vec2 stepX{std::cos(angle) * texelsPerPixel / size[0], std::sin(angle) * texelsPerPixel / size[1]};
+              const vec2 stepY{-std::sin(angle) * texelsPerPixel / size[0], std::cos(angle) * texelsPerPixel / size[1]};
+              const vec2 corner{coord(rng), coord(rng)};
+              alignas(64) std::array<float, kLaneCount> u, v;
+              for (int i = 0; i < kLaneCount; ++i) {
+                const int quad = i / 4;
+                const float x = (square ? 2.0f * (quad & 1) : 2.0f * quad) + (i & 1) + 0.5f;
+                const float y = (square ? 2.0f * (quad >> 1) : 0.0f) + ((i >> 1) & 1) + 0.5f;
+                u[i] = corner.x + x * stepX.x + y * stepY.x;
+                v[i] = corner.y + x * stepX.y + y * stepY.y;
+              }
+              const auto lanes = [](const std::array<float, kLaneCount>& a) { return Lanes(a.data(), stdx::vector_aligned); };
+              const vec2T<Lanes> p{lanes(u), lanes(v)};
+              const vec2T<Lanes> dx{Lanes(stepX.x), Lanes(stepX.y)}, dy{Lanes(stepY.x), Lanes(stepY.y)};
+              const vec4T<Lanes> fast = textureGrad(st, p, dx, dy);
+              const vec4T<Lanes> general = generalKernel<Lanes>(st, p, dx, dy);
+              for (int i = 0; i < kLaneCount; ++i)
+                for (int c = 0; c < 4; ++c)
+                  ASSERT_NEAR(fast[c][i], general[c][i], kTolerance)
+                      << "size " << size[0] << "x" << size[1] << " mode " << static_cast<int>(mode) << " scale "
+                      << texelsPerPixel << " square " << square << " lane " << i << " channel " << c;
+              ++compared;
+            }
+    }
+  EXPECT_EQ(compared, 2 * 4 * 3 * 5 * 2 * 8);
+}
+
 TEST(TextureFastPath, HugeAndNonFiniteCoordinatesReadInsideTheTexture) {
   const Texture tex = randomRgba8(Format::RGBA8_SRGB, 13, 7, TextureLayout::Tiled, true, 3);
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();

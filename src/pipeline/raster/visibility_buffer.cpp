@@ -182,17 +182,27 @@ void VisibilityBuffer::resolve(const AttachmentSet& attachments, std::span<Fragm
   // Quads are aligned to even pixels, as the rasterizers emit them (tiles start at multiples of 8).
   const std::int32_t x0 = minX_ & ~1, y0 = minY_ & ~1;
   const auto forEachOwnedQuad = [&](auto&& visit) {
-    for (std::int32_t y = y0; y <= maxY_; y += 2) {
-      for (std::int32_t x = x0; x <= maxX_; x += 2) {
-        const std::uint32_t* top = &ownerAt(x, y);
-        const std::uint32_t corner[4] = {top[0], top[1], top[stride_], top[stride_ + 1]};
-        std::uint8_t done = 0;
-        for (int c = 0; c < 4; ++c) {
-          if (corner[c] == 0 || (done >> c) & 1) continue;
-          std::uint8_t coverage = 0;
-          for (int k = c; k < 4; ++k) coverage |= std::uint8_t(corner[k] == corner[c]) << k;
-          done |= coverage;
-          visit(corner[c], x, y, coverage);
+    const auto quad = [&](std::int32_t x, std::int32_t y) {
+      const std::uint32_t* top = &ownerAt(x, y);
+      const std::uint32_t corner[4] = {top[0], top[1], top[stride_], top[stride_ + 1]};
+      std::uint8_t done = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (corner[c] == 0 || (done >> c) & 1) continue;
+        std::uint8_t coverage = 0;
+        for (int k = c; k < 4; ++k) coverage |= std::uint8_t(corner[k] == corner[c]) << k;
+        done |= coverage;
+        visit(corner[c], x, y, coverage);
+      }
+    };
+    // In 4x4-pixel cells of 2x2 quads, so a batch's quads lie close together and a texture
+    // footprint of its lanes spans few texel blocks (texel_block_window.hpp).
+    for (std::int32_t y = y0; y <= maxY_; y += 4) {
+      for (std::int32_t x = x0; x <= maxX_; x += 4) {
+        quad(x, y);
+        if (x + 2 <= maxX_) quad(x + 2, y);
+        if (y + 2 <= maxY_) {
+          quad(x, y + 2);
+          if (x + 2 <= maxX_) quad(x + 2, y + 2);
         }
       }
     }
