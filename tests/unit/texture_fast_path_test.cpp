@@ -112,9 +112,9 @@ TEST(TextureFastPath, GivesTheGeneralKernelsValues) {
 }
 
 // Lanes as a fragment batch has them: four 2x2 quads side by side or in a 2x2 square, one
-// footprint scale for all, so that every lane reads the same level. Their taps then usually lie
-// in a few 4x4 blocks, which the AVX-512 build reads whole (texel_block_window.hpp); at the
-// larger scales and across the edges of a repeating level they do not, and the gathers read them.
+// footprint scale for all, so that every lane reads the same level (the random lanes of the
+// test above mostly read different ones), turned by random angles, across the edges of the
+// levels of odd and tall sizes.
 TEST(TextureFastPath, BatchesOfNearbyQuadsGiveTheGeneralKernelsValues) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> coord(-1.0f, 2.0f), unit(0.0f, 1.0f);

@@ -39,7 +39,6 @@ template <class F> F srgbDecodeLanes(const IntT<F>& value) {
 template <class F> struct LevelLanes {
   IntT<F> offset, widthInt, blocksPerRow, sliceStride;
   F width, height, depth;
-  int shared = -1;  ///< the level every lane reads, -1 when they differ
 };
 
 template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const IntT<F>& level) {
@@ -49,7 +48,6 @@ template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const I
     // Usually every lane is at the same level: one table read then.
     const int first = level[0];
     if (stdx::all_of(level == first)) {
-      l.shared = first;
       l.offset = I(t.offset[first]);
       l.widthInt = I(t.width[first]);
       l.blocksPerRow = I(t.blocksPerRow[first]);
@@ -60,7 +58,6 @@ template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const I
       return l;
     }
   }
-  if constexpr (!kIsLanes<F>) l.shared = level;
   l.offset = generate<I>([&](int i) { return t.offset[laneOf(level, i)]; });
   l.widthInt = generate<I>([&](int i) { return t.width[laneOf(level, i)]; });
   l.blocksPerRow = generate<I>([&](int i) { return t.blocksPerRow[laneOf(level, i)]; });

@@ -7,7 +7,6 @@
 // so that their cache misses overlap.
 #pragma once
 
-#include "softgpu/detail/texel_block_window.hpp"
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
 #include "softgpu/sampler.hpp"
@@ -63,20 +62,6 @@ Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const Leve
   const TapPair<F> y = wrapPair(baseV, level.height, s.addressModeV);
   // Texel index = row part + column part: the bits of the tiled index split by axis.
   IntT<F> row[2], column[2];
-  if constexpr (kIsLanes<F> && kBlockWindowReads) {
-    const TextureLevelTable& table = tex.levelTable();
-    BlockWindow window;
-    if (tex.tiled() && level.shared >= 0 &&
-        window.load(tex.data() + table.offset[level.shared], table.blocksPerRow[level.shared],
-                    (table.height[level.shared] + 3) / 4, {x.first, x.second}, {y.first, y.second})) {
-      row[0] = window.rowPart(y.first);
-      row[1] = window.rowPart(y.second);
-      column[0] = window.columnPart(x.first);
-      column[1] = window.columnPart(x.second);
-      for (int t = 0; t < 4; ++t) fp.texel[t] = window.fetch(row[t >> 1] + column[t & 1]);
-      return fp;
-    }
-  }
   if (tex.tiled()) {
     row[0] = (((y.first >> 2) * level.blocksPerRow) << 4) | ((y.first & 3) << 2);
     row[1] = (((y.second >> 2) * level.blocksPerRow) << 4) | ((y.second & 3) << 2);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "block_rows.hpp"
 #include "quad_emitter.hpp"
 #include "softgpu/detail/draw_context.hpp"
 
@@ -64,23 +65,28 @@ bool HierarchicalDepth::appliesTo(const RasterPrimitive& t) const {
 void HierarchicalDepth::measure(Range& range, std::int32_t x, std::int32_t y) const {
   const int columns = std::min(kBlockSize, tile_.x + tile_.width - x);
   const int rows = std::min(kBlockSize, tile_.y + tile_.height - y);
-  // The block's texels in lanes; pixels outside the tile repeat the first one.
-  alignas(64) float texels[kBlockSize * kBlockSize];
+  // The block's rows in lanes: a whole block's straight from the attachment (block_rows.hpp),
+  // a partial one's through a buffer in which pixels outside the tile repeat the first one.
+  constexpr int kVectors = kBlockSize / kRowsPerVector;
+  Lanes v[kVectors];
   if (columns == kBlockSize && rows == kBlockSize) {
-    // The common whole block: rows of a constant size, copied inline rather than by memcpy calls.
-    for (int r = 0; r < kBlockSize; ++r)
-      std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * kBlockSize);
+    for (int k = 0; k < kVectors; ++k) {
+      const std::int32_t row = y + k * kRowsPerVector;
+      v[k] = loadRows(reinterpret_cast<const float*>(depth_->texel(x, row)),
+                      reinterpret_cast<const float*>(depth_->texel(x, row + kRowsPerVector - 1)));
+    }
   } else {
+    alignas(64) float texels[kBlockSize * kBlockSize];
     std::fill_n(texels, kBlockSize * kBlockSize, *reinterpret_cast<const float*>(depth_->texel(x, y)));
     for (int r = 0; r < rows; ++r) std::memcpy(texels + r * kBlockSize, depth_->texel(x, y + r), sizeof(float) * columns);
+    for (int k = 0; k < kVectors; ++k) v[k] = Lanes(texels + k * kLaneCount, stdx::vector_aligned);
   }
-  Lanes nearest(texels, stdx::vector_aligned), farthest = nearest;
-  auto nan = nearest != nearest;
-  for (int i = kLaneCount; i < kBlockSize * kBlockSize; i += kLaneCount) {
-    const Lanes v(texels + i, stdx::vector_aligned);
-    nan = nan || v != v;
-    nearest = min(nearest, v);
-    farthest = max(farthest, v);
+  Lanes nearest = v[0], farthest = v[0];
+  auto nan = v[0] != v[0];
+  for (int k = 1; k < kVectors; ++k) {
+    nan = nan || v[k] != v[k];
+    nearest = min(nearest, v[k]);
+    farthest = max(farthest, v[k]);
   }
   // A NaN compares false with everything, so no range describes it: never reject.
   if (any(nan)) {

@@ -6,62 +6,12 @@
 #include <cstring>
 #include <immintrin.h>
 
+#include "block_rows.hpp"
 #include "softgpu/detail/fragment_kernel.hpp"
 
 namespace softgpu::detail {
 
 namespace {
-
-// A vector of lanes holds kLaneCount / 8 rows of a block: two with AVX-512, one with AVX2.
-// The rows go straight into the register halves: through a buffer in memory, two row stores
-// followed by one wide load would stall store forwarding.
-constexpr int kRowsPerVector = kLaneCount / 8;
-static_assert(kRowsPerVector == 1 || kRowsPerVector == 2);
-
-Lanes loadRows(const float* row0, const float* row1) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
-  if constexpr (kRowsPerVector == 2)
-    return Lanes(_mm512_insertf32x8(_mm512_castps256_ps512(_mm256_loadu_ps(row0)), _mm256_loadu_ps(row1), 1));
-#endif
-  static_cast<void>(row1);
-  return Lanes(row0, stdx::element_aligned);
-}
-
-void storeRows(const Lanes& v, float* row0, float* row1) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
-  if constexpr (kRowsPerVector == 2) {
-    const __m512 x = static_cast<__m512>(v);
-    _mm256_storeu_ps(row0, _mm512_castps512_ps256(x));
-    _mm256_storeu_ps(row1, _mm512_extractf32x8_ps(x, 1));
-    return;
-  }
-#endif
-  static_cast<void>(row1);
-  v.copy_to(row0, stdx::element_aligned);
-}
-
-LaneInts loadRows(const std::int32_t* row0, const std::int32_t* row1) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
-  if constexpr (kRowsPerVector == 2)
-    return LaneInts(_mm512_inserti32x8(_mm512_castsi256_si512(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(row0))),
-                                       _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row1)), 1));
-#endif
-  static_cast<void>(row1);
-  return LaneInts(row0, stdx::element_aligned);
-}
-
-void storeRows(const LaneInts& v, std::int32_t* row0, std::int32_t* row1) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
-  if constexpr (kRowsPerVector == 2) {
-    const __m512i x = static_cast<__m512i>(v);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(row0), _mm512_castsi512_si256(x));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(row1), _mm512_extracti32x8_epi32(x, 1));
-    return;
-  }
-#endif
-  static_cast<void>(row1);
-  v.copy_to(row0, stdx::element_aligned);
-}
 
 /// Deferring costs a second pass over the primitive's pixels; below this many pixels of
 /// bounds, its fragments are cheaper shaded at once (they still hide deferred ones). 64
@@ -88,6 +38,7 @@ void VisibilityBuffer::reserve(int tileSize) {
   owners_.resize(size);
   // Four owners per quad at most: 4 * ceil(w / 2) * ceil(h / 2) <= (w + 1) * (h + 1).
   quads_.resize(size);
+  scanned_.resize(size);
   run_.reserve(kMaxRun);
   firstQuad_.reserve(kMaxRun + 2);
 }
@@ -181,43 +132,44 @@ void VisibilityBuffer::resolve(const AttachmentSet& attachments, std::span<Fragm
   if (run_.empty()) return;
   // Quads are aligned to even pixels, as the rasterizers emit them (tiles start at multiples of 8).
   const std::int32_t x0 = minX_ & ~1, y0 = minY_ & ~1;
-  const auto forEachOwnedQuad = [&](auto&& visit) {
-    const auto quad = [&](std::int32_t x, std::int32_t y) {
-      const std::uint32_t* top = &ownerAt(x, y);
-      const std::uint32_t corner[4] = {top[0], top[1], top[stride_], top[stride_ + 1]};
-      std::uint8_t done = 0;
-      for (int c = 0; c < 4; ++c) {
-        if (corner[c] == 0 || (done >> c) & 1) continue;
-        std::uint8_t coverage = 0;
-        for (int k = c; k < 4; ++k) coverage |= std::uint8_t(corner[k] == corner[c]) << k;
-        done |= coverage;
-        visit(corner[c], x, y, coverage);
-      }
-    };
-    // In 4x4-pixel cells of 2x2 quads, so a batch's quads lie close together and a texture
-    // footprint of its lanes spans few texel blocks (texel_block_window.hpp).
-    for (std::int32_t y = y0; y <= maxY_; y += 4) {
-      for (std::int32_t x = x0; x <= maxX_; x += 4) {
-        quad(x, y);
-        if (x + 2 <= maxX_) quad(x + 2, y);
-        if (y + 2 <= maxY_) {
-          quad(x, y + 2);
-          if (x + 2 <= maxX_) quad(x + 2, y + 2);
-        }
-      }
-    }
-  };
-  // A counting sort of the owned quads by owner, so each primitive shades its own in batches.
+  // One pass over the run's pixels lists the owned quads and counts them per owner, in
+  // 4x4-pixel cells of 2x2 quads so that a batch's quads lie close together (its texture
+  // reads too).
   firstQuad_.assign(run_.size() + 2, 0u);
   std::size_t total = 0;
-  forEachOwnedQuad([&](std::uint32_t owner, std::int32_t, std::int32_t, std::uint8_t) {
-    ++firstQuad_[owner + 1];
-    ++total;
-  });
+  const auto quad = [&](std::int32_t x, std::int32_t y) {
+    const std::uint32_t* top = &ownerAt(x, y);
+    const std::uint32_t corner[4] = {top[0], top[1], top[stride_], top[stride_ + 1]};
+    const auto add = [&](std::uint32_t owner, std::uint8_t coverage) {
+      scanned_[total++] = {owner, x, y, coverage};
+      ++firstQuad_[owner + 1];
+    };
+    if (corner[0] == corner[1] && corner[0] == corner[2] && corner[0] == corner[3]) {
+      if (corner[0] != 0) add(corner[0], 15);  // the usual quad: one owner or none
+      return;
+    }
+    std::uint8_t done = 0;
+    for (int c = 0; c < 4; ++c) {
+      if (corner[c] == 0 || (done >> c) & 1) continue;
+      std::uint8_t coverage = 0;
+      for (int k = c; k < 4; ++k) coverage |= std::uint8_t(corner[k] == corner[c]) << k;
+      done |= coverage;
+      add(corner[c], coverage);
+    }
+  };
+  for (std::int32_t y = y0; y <= maxY_; y += 4) {
+    for (std::int32_t x = x0; x <= maxX_; x += 4) {
+      quad(x, y);
+      if (x + 2 <= maxX_) quad(x + 2, y);
+      if (y + 2 <= maxY_) {
+        quad(x, y + 2);
+        if (x + 2 <= maxX_) quad(x + 2, y + 2);
+      }
+    }
+  }
+  // A counting sort of the listed quads by owner, so each primitive shades its own in batches.
   for (std::size_t i = 1; i < firstQuad_.size(); ++i) firstQuad_[i] += firstQuad_[i - 1];
-  forEachOwnedQuad([&](std::uint32_t owner, std::int32_t x, std::int32_t y, std::uint8_t coverage) {
-    quads_[firstQuad_[owner]++] = {x, y, coverage};
-  });
+  for (std::size_t i = 0; i < total; ++i) quads_[firstQuad_[scanned_[i].owner]++] = scanned_[i];
   // firstQuad_[owner] now points past the owner's quads; firstQuad_[owner - 1] at its first.
   for (std::size_t i = 0; i < run_.size(); ++i) {
     const RasterPrimitive& prim = *run_[i];

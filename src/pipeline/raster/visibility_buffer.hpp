@@ -48,6 +48,7 @@ class VisibilityBuffer {
 
  private:
   struct OwnedQuad {
+    std::uint32_t owner;
     std::int32_t x, y;
     std::uint8_t coverage;
   };
@@ -67,7 +68,8 @@ class VisibilityBuffer {
   std::vector<const RasterPrimitive*> run_;
   std::int32_t minX_ = 0, minY_ = 0, maxX_ = -1, maxY_ = -1;  ///< bounds of the run's primitives in the tile
   std::vector<std::uint32_t> firstQuad_;                      ///< per owner, into quads_
-  std::vector<OwnedQuad> quads_;
+  std::vector<OwnedQuad> scanned_;                            ///< a resolve's owned quads in scan order
+  std::vector<OwnedQuad> quads_;                              ///< the same sorted by owner
 };
 
 }  // namespace softgpu::detail
