@@ -132,9 +132,7 @@ void VisibilityBuffer::resolve(const AttachmentSet& attachments, std::span<Fragm
   if (run_.empty()) return;
   // Quads are aligned to even pixels, as the rasterizers emit them (tiles start at multiples of 8).
   const std::int32_t x0 = minX_ & ~1, y0 = minY_ & ~1;
-  // One pass over the run's pixels lists the owned quads and counts them per owner, in
-  // 4x4-pixel cells of 2x2 quads so that a batch's quads lie close together (its texture
-  // reads too).
+  // One pass over the run's pixels lists the owned quads and counts them per owner.
   firstQuad_.assign(run_.size() + 2, 0u);
   std::size_t total = 0;
   const auto quad = [&](std::int32_t x, std::int32_t y) {
@@ -157,16 +155,8 @@ void VisibilityBuffer::resolve(const AttachmentSet& attachments, std::span<Fragm
       add(corner[c], coverage);
     }
   };
-  for (std::int32_t y = y0; y <= maxY_; y += 4) {
-    for (std::int32_t x = x0; x <= maxX_; x += 4) {
-      quad(x, y);
-      if (x + 2 <= maxX_) quad(x + 2, y);
-      if (y + 2 <= maxY_) {
-        quad(x, y + 2);
-        if (x + 2 <= maxX_) quad(x + 2, y + 2);
-      }
-    }
-  }
+  for (std::int32_t y = y0; y <= maxY_; y += 2)
+    for (std::int32_t x = x0; x <= maxX_; x += 2) quad(x, y);
   // A counting sort of the listed quads by owner, so each primitive shades its own in batches.
   for (std::size_t i = 1; i < firstQuad_.size(); ++i) firstQuad_[i] += firstQuad_[i - 1];
   for (std::size_t i = 0; i < total; ++i) quads_[firstQuad_[scanned_[i].owner]++] = scanned_[i];
