@@ -129,16 +129,17 @@ class QuadEmitter {
   QuadBatch batch_;
 };
 
-/// Mask of the pixels of the block at (bx, by) inside the inclusive rectangle.
+/// Mask of the pixels of the block at (bx, by) inside the inclusive rectangle: its columns
+/// repeated in every row, cut to its rows.
 inline BlockMask rectangleMask(std::int32_t bx, std::int32_t by, std::int32_t minX, std::int32_t minY,
                                std::int32_t maxX, std::int32_t maxY) {
   const int c0 = std::max(0, minX - bx), c1 = std::min(kBlockSize - 1, maxX - bx);
   const int r0 = std::max(0, minY - by), r1 = std::min(kBlockSize - 1, maxY - by);
   if (c0 > c1 || r0 > r1) return 0;
-  const BlockMask row = ((BlockMask{1} << (c1 - c0 + 1)) - 1) << c0;
-  BlockMask mask = 0;
-  for (int r = r0; r <= r1; ++r) mask |= row << (8 * r);
-  return mask;
+  constexpr BlockMask kFirstColumn = 0x0101010101010101ull;  // bit 0 of every row
+  const BlockMask columns = (((BlockMask{2} << (c1 - c0)) - 1) << c0) * kFirstColumn;
+  const BlockMask rows = (~BlockMask{0} >> (kBlockSize * (kBlockSize - 1 - r1))) & (~BlockMask{0} << (kBlockSize * r0));
+  return columns & rows;
 }
 
 }  // namespace softgpu::detail
