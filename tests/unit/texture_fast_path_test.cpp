@@ -159,6 +159,45 @@ TEST(TextureFastPath, BatchesOfNearbyQuadsGiveTheGeneralKernelsValues) {
   EXPECT_EQ(compared, 2 * 4 * 3 * 5 * 2 * 8);
 }
 
+// Repeat on a power-of-two texture wraps in integers (a mask of the low bits) where a lane's
+// texel coordinate fits int32, else in float: both give the general kernel's texels, checked
+// far from the origin. The coordinates are k + 1/2 texels (or k for k beyond 2^24, where
+// k - 1/2 rounds to k), so that u * width - 1/2 is exact however it is computed.
+TEST(TextureFastPath, PowerOfTwoRepeatGivesTheGeneralKernelsTexelsFarFromTheOrigin) {
+  const Texture tex = randomRgba8(Format::RGBA8_UNORM, 1024, 8, TextureLayout::Tiled, true, 11);
+  SamplerState state;
+  state.addressModeU = state.addressModeV = AddressMode::Repeat;
+  const SampledTexture st(tex, Sampler(state));
+  ASSERT_TRUE(detail::fastBilinearRgba8(tex, state));
+  // Beyond 2^31 float texel coordinates are multiples of 256, not all of 1024 (the width).
+  const double ks[] = {5, 1000, -77777, 8388611, 16777232, 1073741888, -1073741952, 2147483392, 2147483648.0,
+                       2147483904.0, -2147483648.0, -2147484416.0, 4294967808.0, 1e12};
+  // level 0 (rho 1) and levels 1 and 2 blended (rho 2^1.5); texels per unit of u and v: 1024 and 8.
+  for (float rho : {1.0f, 2.828427f}) {
+    int k = 0;
+    alignas(64) std::array<float, kLaneCount> us, vs;
+    for (double texel : ks) {
+      const double offset = std::abs(texel) < 16777216.0 ? 0.5 : 0.0;
+      const float u = static_cast<float>((texel + offset) / 1024.0), v = static_cast<float>((texel / 3 + offset) / 8.0);
+      // One batch at this coordinate (every lane's int32 holds it, or none does)...
+      const vec2T<Lanes> p{Lanes(u), Lanes(v)};
+      const vec2T<Lanes> dx{Lanes(rho / 1024.0f), Lanes(0.0f)}, dy{Lanes(0.0f), Lanes(rho / 8.0f)};
+      const vec4T<Lanes> fast = textureGrad(st, p, dx, dy), general = generalKernel<Lanes>(st, p, dx, dy);
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(fast[c][0], general[c][0], kTolerance) << texel << " rho " << rho;
+      us[k % kLaneCount] = u;
+      vs[k % kLaneCount] = v;
+      ++k;
+    }
+    for (int i = k; i < kLaneCount; ++i) us[i] = vs[i] = 0.25f;
+    // ... and one batch of them all (some lanes beyond int32: the float path for all).
+    const vec2T<Lanes> p{Lanes(us.data(), stdx::vector_aligned), Lanes(vs.data(), stdx::vector_aligned)};
+    const vec2T<Lanes> dx{Lanes(rho / 1024.0f), Lanes(0.0f)}, dy{Lanes(0.0f), Lanes(rho / 8.0f)};
+    const vec4T<Lanes> fast = textureGrad(st, p, dx, dy), general = generalKernel<Lanes>(st, p, dx, dy);
+    for (int i = 0; i < kLaneCount; ++i)
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(fast[c][i], general[c][i], kTolerance) << "lane " << i << " rho " << rho;
+  }
+}
+
 TEST(TextureFastPath, HugeAndNonFiniteCoordinatesReadInsideTheTexture) {
   const Texture tex = randomRgba8(Format::RGBA8_SRGB, 13, 7, TextureLayout::Tiled, true, 3);
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();

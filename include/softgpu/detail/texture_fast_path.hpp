@@ -7,6 +7,8 @@
 // so that their cache misses overlap.
 #pragma once
 
+#include <bit>
+
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
 #include "softgpu/sampler.hpp"
@@ -30,6 +32,13 @@ inline bool fastBilinearRgba8(const Texture& tex, const SamplerState& s) {
 template <class F> struct TapPair {
   IntT<F> first, second;
 };
+
+/// Repeat on a power-of-two level in integers: i mod n is a mask of the low bits. For every
+/// coordinate a lane's int32 holds (the caller checks) this is the float path's exact result.
+template <class F> TapPair<F> repeatPowerOfTwo(const F& i0, const F& n) {
+  const IntT<F> i = toInt(i0), low = toInt(n) - 1;
+  return {i & low, (i + 1) & low};
+}
 
 template <class F> TapPair<F> wrapPair(const F& i0, const F& n, AddressMode mode) {
   Mask<F> noBorder(false);
@@ -58,8 +67,15 @@ Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const Leve
   const F baseU = floor(a), baseV = floor(b);
   fp.fracU = a - baseU;
   fp.fracV = b - baseV;
-  const TapPair<F> x = wrapPair(baseU, level.width, s.addressModeU);
-  const TapPair<F> y = wrapPair(baseV, level.height, s.addressModeV);
+  // Every level of a power-of-two texture is a power of two (or 1) on each axis.
+  const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.width())) &&
+                          std::has_single_bit(static_cast<unsigned>(tex.height()));
+  // |i| < 2^31 so that the conversion to int32 is exact (NaN fails it: the float path).
+  const auto inInt32 = [](const F& i) { return all(abs(i) < F(2147483648.0f)); };
+  const bool repeatU = s.addressModeU == AddressMode::Repeat && powerOfTwo && inInt32(baseU);
+  const bool repeatV = s.addressModeV == AddressMode::Repeat && powerOfTwo && inInt32(baseV);
+  const TapPair<F> x = repeatU ? repeatPowerOfTwo(baseU, level.width) : wrapPair(baseU, level.width, s.addressModeU);
+  const TapPair<F> y = repeatV ? repeatPowerOfTwo(baseV, level.height) : wrapPair(baseV, level.height, s.addressModeV);
   // Texel index = row part + column part: the bits of the tiled index split by axis.
   IntT<F> row[2], column[2];
   if (tex.tiled()) {

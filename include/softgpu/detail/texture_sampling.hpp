@@ -154,18 +154,22 @@ LodResult<F> computeLod(const SamplerState& s, const Texture& tex, int dims, con
       if (dims >= 3) sum = sum + g.z * g.z * F(d * d);
       return sum;
     };
-    const F rhoX = sqrt(lengthSquared(r.ddx)), rhoY = sqrt(lengthSquared(r.ddy));
-    const F rhoMax = max(rhoX, rhoY), rhoMin = min(rhoX, rhoY);
-    F eta = F(1.0f);
+    const F lengthX = lengthSquared(r.ddx), lengthY = lengthSquared(r.ddy);
     if (s.anisotropyEnable && s.maxAnisotropy > 1.0f) {
+      const F rhoX = sqrt(lengthX), rhoY = sqrt(lengthY);
+      const F rhoMax = max(rhoX, rhoY), rhoMin = min(rhoX, rhoY);
       const F ratio = select(rhoMin > F(0.0f), rhoMax / rhoMin, F(s.maxAnisotropy));
-      eta = select(rhoMax > F(0.0f), min(ratio, F(s.maxAnisotropy)), F(1.0f));
+      F eta = select(rhoMax > F(0.0f), min(ratio, F(s.maxAnisotropy)), F(1.0f));
       eta = select(eta >= F(1.0f), eta, F(1.0f));  // NaN derivatives -> isotropic
       out.probes = ceilLanes(eta);
       const Mask<F> xMajor = rhoX >= rhoY;
       out.major = select(xMajor, r.ddx, r.ddy);
+      out.lambda = log2Lanes(rhoMax / eta) + bias;
+    } else {
+      // Isotropic (η = 1): ρmax alone, with one square root; sqrt is monotonic and correctly
+      // rounded, so sqrt(max(a, b)) is max(sqrt(a), sqrt(b)) bit for bit.
+      out.lambda = log2Lanes(sqrt(max(lengthX, lengthY))) + bias;
     }
-    out.lambda = log2Lanes(rhoMax / eta) + bias;
   }
   out.clamped = safeClamp(out.lambda, s.minLod, s.maxLod);
   return out;

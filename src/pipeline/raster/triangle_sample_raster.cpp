@@ -47,22 +47,33 @@ void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEm
   BlockOffsets offsets;
   if (lanes) makeOffsets(stepX, stepY, offsets);
   const std::int64_t boxHiX = (kBlockSize - 1) * kPixel + hiX, boxHiY = (kBlockSize - 1) * kPixel + hiY;
+  // Per edge, once per triangle: the least and greatest offsets from a block's corner over
+  // the box of its samples, and the steps to the next block (see triangle_raster.cpp).
+  const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
+  std::int64_t lowest[3], highest[3], blockStepX[3], blockStepY[3], rowCorner[3];
+  for (int e = 0; e < 3; ++e) {
+    std::int64_t xMin, xMax, yMin, yMax;
+    extremes(t.edgeA[e], loX, boxHiX, xMin, xMax);
+    extremes(t.edgeB[e], loY, boxHiY, yMin, yMax);
+    lowest[e] = xMin + yMin;
+    highest[e] = xMax + yMax;
+    blockStepX[e] = t.edgeA[e] * (kBlockSize * kPixel);
+    blockStepY[e] = t.edgeB[e] * (kBlockSize * kPixel);
+    rowCorner[e] = t.edgeA[e] * (bx0 * kPixel) + t.edgeB[e] * (by0 * kPixel) + t.edgeC[e];
+  }
 
   BlockMask planes[kMaxSamples];
-  for (std::int32_t by = minY & ~(kBlockSize - 1); by <= maxY; by += kBlockSize) {
-    for (std::int32_t bx = minX & ~(kBlockSize - 1); bx <= maxX; bx += kBlockSize) {
-      std::int64_t corner[3];
+  for (std::int32_t by = by0; by <= maxY; by += kBlockSize) {
+    std::int64_t corner[3] = {rowCorner[0], rowCorner[1], rowCorner[2]};
+    for (std::int32_t bx = bx0; bx <= maxX; bx += kBlockSize, corner[0] += blockStepX[0], corner[1] += blockStepX[1],
+                      corner[2] += blockStepX[2]) {
       bool crosses[3];
       bool rejected = false, inside = true;
       for (int e = 0; e < 3; ++e) {
-        corner[e] = t.edgeA[e] * (bx * kPixel) + t.edgeB[e] * (by * kPixel) + t.edgeC[e];
-        std::int64_t xMin, xMax, yMin, yMax;
-        extremes(t.edgeA[e], loX, boxHiX, xMin, xMax);
-        extremes(t.edgeB[e], loY, boxHiY, yMin, yMax);
-        const std::int64_t lo = corner[e] + xMin + yMin, hi = corner[e] + xMax + yMax;
-        if (hi < 0) rejected = true;
-        crosses[e] = lo < 0;
-        if (lo < 0) inside = false;
+        const bool below = corner[e] + lowest[e] < 0;
+        rejected |= corner[e] + highest[e] < 0;
+        crosses[e] = below;
+        inside &= !below;
       }
       if (rejected) continue;
       const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
@@ -79,6 +90,7 @@ void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEm
       }
       if (pixels) emitter.emitSampleBlock(bx, by, pixels, planes);
     }
+    for (int e = 0; e < 3; ++e) rowCorner[e] += blockStepY[e];
   }
 }
 
