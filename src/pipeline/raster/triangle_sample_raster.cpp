@@ -65,6 +65,7 @@ void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEm
   BlockMask planes[kMaxSamples];
   for (std::int32_t by = by0; by <= maxY; by += kBlockSize) {
     std::int64_t corner[3] = {rowCorner[0], rowCorner[1], rowCorner[2]};
+    // The corner steps in the loop's increment, which every `continue` below still runs.
     for (std::int32_t bx = bx0; bx <= maxX; bx += kBlockSize, corner[0] += blockStepX[0], corner[1] += blockStepX[1],
                       corner[2] += blockStepX[2]) {
       bool crosses[3];
