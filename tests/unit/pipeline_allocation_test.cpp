@@ -21,6 +21,11 @@ std::atomic<long> gAllocations{0};
 
 // Every replaceable form of new is replaced, the nothrow ones too (std::stable_sort's temporary
 // buffer uses them): a form left to the runtime would be freed here by a mismatched free().
+// g++ 12, inlining these into gtest's `new TestClass` in the sanitizer builds, sees free() on
+// memory from operator new and warns; both are this file's, taking the C allocator's memory.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* countedAllocate(std::size_t size, std::size_t align) noexcept {
   ++gAllocations;
   if (align <= alignof(std::max_align_t)) return std::malloc(size ? size : 1);
