@@ -59,17 +59,16 @@ template <class F> struct Footprint {
   F fracU, fracV;
 };
 
+/// The footprint of one level at (u, v); `powerOfTwo`: the texture's levels are powers of two
+/// on each axis, so repeat may wrap in integers.
 template <class F>
 Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const LevelLanes<F>& level, const F& u,
-                           const F& v) {
+                           const F& v, bool powerOfTwo) {
   Footprint<F> fp;
   const F a = u * level.width - F(0.5f), b = v * level.height - F(0.5f);
   const F baseU = floor(a), baseV = floor(b);
   fp.fracU = a - baseU;
   fp.fracV = b - baseV;
-  // Every level of a power-of-two texture is a power of two (or 1) on each axis.
-  const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.width())) &&
-                          std::has_single_bit(static_cast<unsigned>(tex.height()));
   // |i| < 2^31 so that the conversion to int32 is exact (NaN fails it: the float path).
   const auto inInt32 = [](const F& i) { return all(abs(i) < F(2147483648.0f)); };
   const bool repeatU = s.addressModeU == AddressMode::Repeat && powerOfTwo && inInt32(baseU);
@@ -119,10 +118,15 @@ vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, co
   const SamplerState& s = st.sampler();
   const bool srgb = tex.format() == Format::RGBA8_SRGB;
   const MipLevels<F> m = selectLevels(s.mipmapMode, tex.levels(), clampedLod);
-  const Footprint<F> hiTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.hi), coord.x, coord.y);
+  // Every level of a power-of-two texture is a power of two (or 1) on each axis: both levels
+  // may wrap repeat in integers.
+  const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.width())) &&
+                          std::has_single_bit(static_cast<unsigned>(tex.height()));
+  const Footprint<F> hiTaps =
+      readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.hi), coord.x, coord.y, powerOfTwo);
   if (!any(m.blend > F(0.0f))) return filterFootprint(hiTaps, srgb);
   // Both levels' texels are read before either is filtered, so their gathers overlap.
-  const Footprint<F> loTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.lo), coord.x, coord.y);
+  const Footprint<F> loTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.lo), coord.x, coord.y, powerOfTwo);
   const vec4T<F> hi = filterFootprint(hiTaps, srgb);
   const vec4T<F> lo = filterFootprint(loTaps, srgb);
   return hi + (lo - hi) * m.blend;
