@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "softgpu/detail/kernel_inlining.hpp"
@@ -30,6 +31,9 @@ Texture makeTexture(TextureLayout layout) {
 /// One frame: every quad of the screen, kLaneCount / 4 quads per batch along a tile row.
 // noinline: callgrind counts this function alone (--toggle-collect); flattened as the fragment
 // kernels are, so that texture() is inlined into the loop as it is into a shader.
+// kExplicitLod: textureLod at the LOD texture() computes here (log2 of the scale), which
+// times the implicit LOD's chain of derivatives and logarithm that comes first in a sample.
+template <bool kExplicitLod>
 [[gnu::noinline]] SOFTGPU_FLATTEN float sampleFrame(const SampledTexture& s, bool rotated, float scale) {
   Lanes sum(0.0f);
   alignas(64) std::array<float, kLaneCount> dx{}, dy{};
@@ -39,6 +43,7 @@ Texture makeTexture(TextureLayout layout) {
   }
   const Lanes offX(dx.data(), stdx::vector_aligned), offY(dy.data(), stdx::vector_aligned);
   const float k = scale / kTexture;  // texels per pixel / texture size
+  const float lod = std::log2(scale);
   const int quadsPerBatch = kLaneCount / 4;
   for (int ty = 0; ty < kScreen; ty += kTile)
     for (int tx = 0; tx < kScreen; tx += kTile)
@@ -46,7 +51,8 @@ Texture makeTexture(TextureLayout layout) {
         for (int x = tx; x < tx + kTile; x += 2 * quadsPerBatch) {
           const Lanes px = offX + float(x) + 0.5f, py = offY + float(y) + 0.5f;
           const vec2T<Lanes> uv = rotated ? vec2T<Lanes>{py * k, px * k} : vec2T<Lanes>{px * k, py * k};
-          sum += texture(s, uv).x;
+          if constexpr (kExplicitLod) sum += textureLod(s, uv, Lanes(lod)).x;
+          else sum += texture(s, uv).x;
         }
   return stdx::reduce(sum);
 }
@@ -54,19 +60,21 @@ Texture makeTexture(TextureLayout layout) {
 void textureSampling(benchmark::State& state) {
   const bool tiled = state.range(0) != 0, rotated = state.range(1) != 0;
   const float scale = static_cast<float>(state.range(2));
+  const bool explicitLod = state.range(3) != 0;
   const Texture t = makeTexture(tiled ? TextureLayout::Tiled : TextureLayout::Linear);
   const SampledTexture s(t, Sampler(SamplerState::preset(Filter::Linear, true, 1.0f, AddressMode::Repeat)));
-  for (auto _ : state) benchmark::DoNotOptimize(sampleFrame(s, rotated, scale));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(explicitLod ? sampleFrame<true>(s, rotated, scale) : sampleFrame<false>(s, rotated, scale));
   state.counters["Msamples/s"] =
       benchmark::Counter(double(kScreen) * kScreen * state.iterations() / 1e6, benchmark::Counter::kIsRate);
   state.SetLabel(std::string(tiled ? "tiled" : "linear") + (rotated ? " rotated90" : " unrotated") + " x" +
-                 std::to_string(state.range(2)));
+                 std::to_string(state.range(2)) + (explicitLod ? " textureLod" : ""));
 }
 
-// Args: tiled, rotated, texels per pixel.
+// Args: tiled, rotated, texels per pixel, explicit LOD.
 BENCHMARK(textureSampling)
-    ->Args({1, 0, 1})->Args({0, 0, 1})->Args({1, 1, 1})->Args({0, 1, 1})
-    ->Args({1, 1, 4})->Args({0, 1, 4})
+    ->Args({1, 0, 1, 0})->Args({0, 0, 1, 0})->Args({1, 1, 1, 0})->Args({0, 1, 1, 0})
+    ->Args({1, 1, 4, 0})->Args({0, 1, 4, 0})->Args({1, 0, 3, 0})->Args({1, 0, 3, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -166,9 +166,9 @@ LodResult<F> computeLod(const SamplerState& s, const Texture& tex, int dims, con
       out.major = select(xMajor, r.ddx, r.ddy);
       out.lambda = log2Lanes(rhoMax / eta) + bias;
     } else {
-      // Isotropic (η = 1): ρmax alone, with one square root; sqrt is monotonic and correctly
-      // rounded, so sqrt(max(a, b)) is max(sqrt(a), sqrt(b)) bit for bit.
-      out.lambda = log2Lanes(sqrt(max(lengthX, lengthY))) + bias;
+      // Isotropic (η = 1): log2(ρmax) = log2(max(ρx², ρy²)) / 2, without the square root,
+      // which sat on the sample's longest chain (derivatives, LOD, level, address, gather).
+      out.lambda = F(0.5f) * log2Lanes(max(lengthX, lengthY)) + bias;
     }
   }
   out.clamped = safeClamp(out.lambda, s.minLod, s.maxLod);
