@@ -16,6 +16,8 @@ set(SOFTGPU_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefine
 
 include(GNUInstallDirs)
 include(cmake/SoftgpuOptions.cmake)
+include(cmake/SimdToolchainCheck.cmake)
+softgpu_check_simd_toolchain(${SOFTGPU_MARCH})
 
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)

@@ -1,11 +1,14 @@
+# The target ISA: the machine the build runs on, or x86-64-v3 (AVX2) for a portable build.
+if(SOFTGPU_PORTABLE)
+  set(SOFTGPU_MARCH -march=x86-64-v3)
+else()
+  set(SOFTGPU_MARCH -march=native)
+endif()
+
 # Compiler flags shared by every softgpu target: warnings, the target ISA and sanitizers.
 function(softgpu_apply_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-psabi)
-  if(SOFTGPU_PORTABLE)
-    target_compile_options(${target} PUBLIC -march=x86-64-v3)
-  else()
-    target_compile_options(${target} PUBLIC -march=native)
-  endif()
+  target_compile_options(${target} PUBLIC ${SOFTGPU_MARCH})
   if(SOFTGPU_SANITIZE)
     # Bounds-checked standard containers too (e.g. a shader writing a color it did not declare).
     target_compile_options(${target} PUBLIC -fsanitize=${SOFTGPU_SANITIZE} -fno-omit-frame-pointer)

@@ -88,6 +88,9 @@ Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const Leve
     column[0] = x.first;
     column[1] = x.second;
   }
+  // Unrolled: g++ leaves the loop of the second level's footprint rolled, with the texels
+  // stored to the stack and read back.
+#pragma GCC unroll 4
   for (int t = 0; t < 4; ++t)
     fp.texel[t] = gatherWords<F>(tex.data(), level.offset + ((row[t >> 1] + column[t & 1]) << 2));
   return fp;
@@ -103,6 +106,7 @@ template <class F> vec4T<F> decodeRgba8(const IntT<F>& w, bool srgb) {
 /// The bilinear sum of the spec's "Texel Filtering", taps in the general kernel's order.
 template <class F> vec4T<F> filterFootprint(const Footprint<F>& fp, bool srgb) {
   vec4T<F> sum{F(0.0f)};
+#pragma GCC unroll 4
   for (int t = 0; t < 4; ++t) {
     const F wu = (t & 1) ? fp.fracU : F(1.0f) - fp.fracU;
     const F wv = (t >> 1) ? fp.fracV : F(1.0f) - fp.fracV;
@@ -120,8 +124,8 @@ vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, co
   const MipLevels<F> m = selectLevels(s.mipmapMode, tex.levels(), clampedLod);
   // Every level of a power-of-two texture is a power of two (or 1) on each axis: both levels
   // may wrap repeat in integers.
-  const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.width())) &&
-                          std::has_single_bit(static_cast<unsigned>(tex.height()));
+  const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.levelTable().width[0])) &&
+                          std::has_single_bit(static_cast<unsigned>(tex.levelTable().height[0]));
   const Footprint<F> hiTaps =
       readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.hi), coord.x, coord.y, powerOfTwo);
   if (!any(m.blend > F(0.0f))) return filterFootprint(hiTaps, srgb);

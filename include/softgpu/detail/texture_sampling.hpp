@@ -145,9 +145,12 @@ LodResult<F> computeLod(const SamplerState& s, const Texture& tex, int dims, con
     out.lambda = r.lodOrBias + bias;
   } else {
     bias = bias + r.lodOrBias;
-    const float w = s.unnormalizedCoordinates ? 1.0f : static_cast<float>(tex.width());
-    const float h = s.unnormalizedCoordinates ? 1.0f : static_cast<float>(tex.height());
-    const float d = static_cast<float>(tex.depth());
+    // Level 0's size from the level table, inline (Texture::width is a call, and these
+    // scales come first on the sample's chain from the derivatives to the texel reads).
+    const TextureLevelTable& table = tex.levelTable();
+    const float w = s.unnormalizedCoordinates ? 1.0f : static_cast<float>(table.width[0]);
+    const float h = s.unnormalizedCoordinates ? 1.0f : static_cast<float>(table.height[0]);
+    const float d = static_cast<float>(table.depth[0]);
     const auto lengthSquared = [&](const vec3T<F>& g) {
       F sum = g.x * g.x * F(w * w);
       if (dims >= 2) sum = sum + g.y * g.y * F(h * h);
