@@ -50,6 +50,34 @@ inline void makeOffsets(const std::int64_t (&stepX)[3], const std::int64_t (&ste
   }
 }
 
+/// The three edge functions walked block by block, set up once per triangle: per edge the
+/// offsets from a block's reference value to the edge's least and greatest values over the
+/// block's sample points (a linear function's extremes lie at the corners of their box), the
+/// steps to the next block along x and y, and the reference value at the current row's first
+/// block.
+struct BlockEdgeWalk {
+  std::int64_t lowest[3], highest[3], stepX[3], stepY[3], row[3];
+};
+
+/// How a block lies against the edges, from its reference values: rejected when outside an
+/// edge at every sample point, inside when inside all edges at all of them; crosses[e] when
+/// edge e may leave some point out (the ones per-point coverage must test).
+struct BlockClass {
+  bool rejected = false, inside = true;
+  bool crosses[3];
+};
+
+inline BlockClass classifyBlock(const std::int64_t (&at)[3], const BlockEdgeWalk& w) {
+  BlockClass c;
+  for (int e = 0; e < 3; ++e) {
+    const bool below = at[e] + w.lowest[e] < 0;
+    c.rejected |= at[e] + w.highest[e] < 0;
+    c.crosses[e] = below;
+    c.inside &= !below;
+  }
+  return c;
+}
+
 /// Coverage of a block from 32-bit lanes; only edges that cross the block are tested.
 inline BlockMask coverLanes(const std::int64_t (&origin)[3], const bool (&crosses)[3], const BlockOffsets& o) {
   BlockMask mask = 0;

@@ -110,44 +110,37 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
   BlockOffsets offsets;
   if (lanes) makeOffsets(stepX, stepY, offsets);
 
-  // Blocks are aligned to the tile grid (tile origins are multiples of 8). Per edge, once per
-  // triangle: the offsets from a block's first sample point to the edge function's least and
-  // greatest values over the block (a linear function's extremes lie at the corners), and the
-  // steps to the next block; a block then costs two additions and two comparisons per edge.
+  // Blocks are aligned to the tile grid (tile origins are multiples of 8); a block's reference
+  // value is the edge's at its first sample point, and classifying it costs two additions and
+  // two comparisons per edge.
   const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
-  std::int64_t lowest[3], highest[3], blockStepX[3], blockStepY[3], rowOrigin[3];
+  BlockEdgeWalk walk;
   for (int e = 0; e < 3; ++e) {
     const std::int64_t x = stepX[e] * span, y = stepY[e] * span;
-    lowest[e] = std::min<std::int64_t>(x, 0) + std::min<std::int64_t>(y, 0);
-    highest[e] = std::max<std::int64_t>(x, 0) + std::max<std::int64_t>(y, 0);
-    blockStepX[e] = stepX[e] * kBlockSize;
-    blockStepY[e] = stepY[e] * kBlockSize;
-    rowOrigin[e] = t.edgeA[e] * (bx0 * kSampleStep + kSampleOffset) + t.edgeB[e] * (by0 * kSampleStep + kSampleOffset) +
-                   t.edgeC[e];
+    walk.lowest[e] = std::min<std::int64_t>(x, 0) + std::min<std::int64_t>(y, 0);
+    walk.highest[e] = std::max<std::int64_t>(x, 0) + std::max<std::int64_t>(y, 0);
+    walk.stepX[e] = stepX[e] * kBlockSize;
+    walk.stepY[e] = stepY[e] * kBlockSize;
+    walk.row[e] = t.edgeA[e] * (bx0 * kSampleStep + kSampleOffset) + t.edgeB[e] * (by0 * kSampleStep + kSampleOffset) +
+                  t.edgeC[e];
   }
   for (std::int32_t by = by0; by <= maxY; by += kBlockSize) {
-    std::int64_t origin[3] = {rowOrigin[0], rowOrigin[1], rowOrigin[2]};
+    std::int64_t origin[3] = {walk.row[0], walk.row[1], walk.row[2]};
     for (std::int32_t bx = bx0; bx <= maxX; bx += kBlockSize) {
-      bool crosses[3];
-      bool rejected = false, inside = true;
-      for (int e = 0; e < 3; ++e) {
-        const bool below = origin[e] + lowest[e] < 0;
-        rejected |= origin[e] + highest[e] < 0;
-        crosses[e] = below;
-        inside &= !below;
-      }
-      if (!rejected && !emitter.occluded(bx, by)) {
+      const BlockClass block = classifyBlock(origin, walk);
+      if (!block.rejected && !emitter.occluded(bx, by)) {
         const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
-        if (inside) {
+        if (block.inside) {
           emitter.emitBlock(bx, by, bounds);
         } else {
-          const BlockMask mask = (lanes ? coverLanes(origin, crosses, offsets) : coverScalar(origin, stepX, stepY)) & bounds;
+          const BlockMask mask =
+              (lanes ? coverLanes(origin, block.crosses, offsets) : coverScalar(origin, stepX, stepY)) & bounds;
           if (mask) emitter.emitBlock(bx, by, mask);
         }
       }
-      for (int e = 0; e < 3; ++e) origin[e] += blockStepX[e];
+      for (int e = 0; e < 3; ++e) origin[e] += walk.stepX[e];
     }
-    for (int e = 0; e < 3; ++e) rowOrigin[e] += blockStepY[e];
+    for (int e = 0; e < 3; ++e) walk.row[e] += walk.stepY[e];
   }
 }
 

@@ -47,38 +47,31 @@ void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEm
   BlockOffsets offsets;
   if (lanes) makeOffsets(stepX, stepY, offsets);
   const std::int64_t boxHiX = (kBlockSize - 1) * kPixel + hiX, boxHiY = (kBlockSize - 1) * kPixel + hiY;
-  // Per edge, once per triangle: the least and greatest offsets from a block's corner over
-  // the box of its samples, and the steps to the next block (see triangle_raster.cpp).
+  // A block's reference value is the edge's at its corner; its sample points lie in the box
+  // [loX, boxHiX] x [loY, boxHiY] from there (see triangle_raster.cpp).
   const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
-  std::int64_t lowest[3], highest[3], blockStepX[3], blockStepY[3], rowCorner[3];
+  BlockEdgeWalk walk;
   for (int e = 0; e < 3; ++e) {
     std::int64_t xMin, xMax, yMin, yMax;
     extremes(t.edgeA[e], loX, boxHiX, xMin, xMax);
     extremes(t.edgeB[e], loY, boxHiY, yMin, yMax);
-    lowest[e] = xMin + yMin;
-    highest[e] = xMax + yMax;
-    blockStepX[e] = t.edgeA[e] * (kBlockSize * kPixel);
-    blockStepY[e] = t.edgeB[e] * (kBlockSize * kPixel);
-    rowCorner[e] = t.edgeA[e] * (bx0 * kPixel) + t.edgeB[e] * (by0 * kPixel) + t.edgeC[e];
+    walk.lowest[e] = xMin + yMin;
+    walk.highest[e] = xMax + yMax;
+    walk.stepX[e] = t.edgeA[e] * (kBlockSize * kPixel);
+    walk.stepY[e] = t.edgeB[e] * (kBlockSize * kPixel);
+    walk.row[e] = t.edgeA[e] * (bx0 * kPixel) + t.edgeB[e] * (by0 * kPixel) + t.edgeC[e];
   }
 
   BlockMask planes[kMaxSamples];
   for (std::int32_t by = by0; by <= maxY; by += kBlockSize) {
-    std::int64_t corner[3] = {rowCorner[0], rowCorner[1], rowCorner[2]};
+    std::int64_t corner[3] = {walk.row[0], walk.row[1], walk.row[2]};
     // The corner steps in the loop's increment, which every `continue` below still runs.
-    for (std::int32_t bx = bx0; bx <= maxX; bx += kBlockSize, corner[0] += blockStepX[0], corner[1] += blockStepX[1],
-                      corner[2] += blockStepX[2]) {
-      bool crosses[3];
-      bool rejected = false, inside = true;
-      for (int e = 0; e < 3; ++e) {
-        const bool below = corner[e] + lowest[e] < 0;
-        rejected |= corner[e] + highest[e] < 0;
-        crosses[e] = below;
-        inside &= !below;
-      }
-      if (rejected) continue;
+    for (std::int32_t bx = bx0; bx <= maxX; bx += kBlockSize, corner[0] += walk.stepX[0], corner[1] += walk.stepX[1],
+                      corner[2] += walk.stepX[2]) {
+      const BlockClass block = classifyBlock(corner, walk);
+      if (block.rejected) continue;
       const BlockMask bounds = rectangleMask(bx, by, minX, minY, maxX, maxY);
-      if (inside) {
+      if (block.inside) {
         emitter.emitBlock(bx, by, bounds);
         continue;
       }
@@ -86,12 +79,12 @@ void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEm
       for (int s = 0; s < samples; ++s) {
         const std::int64_t origin[3] = {corner[0] + sampleDelta[s][0], corner[1] + sampleDelta[s][1],
                                         corner[2] + sampleDelta[s][2]};
-        planes[s] = (lanes ? coverLanes(origin, crosses, offsets) : coverScalar(origin, stepX, stepY)) & bounds;
+        planes[s] = (lanes ? coverLanes(origin, block.crosses, offsets) : coverScalar(origin, stepX, stepY)) & bounds;
         pixels |= planes[s];
       }
       if (pixels) emitter.emitSampleBlock(bx, by, pixels, planes);
     }
-    for (int e = 0; e < 3; ++e) rowCorner[e] += blockStepY[e];
+    for (int e = 0; e < 3; ++e) walk.row[e] += walk.stepY[e];
   }
 }
 
