@@ -200,6 +200,14 @@ def spread(tool, scene, t):
     values = [r["median_ms"] for r in runs(tool, scene, t)]
     return f"{min(values):.1f}–{max(values):.1f}"
 
+def round_ratios(scene, t):
+    """llvmpipe / softgpu of each round's two runs (they ran next to each other)."""
+    by_round = {}
+    for r in runs("softgpu", scene, t) + runs("llvmpipe", scene, t):
+        by_round.setdefault(r["round"], {})[r["tool"]] = r["median_ms"]
+    ratios = [v["llvmpipe"] / v["softgpu"] for v in by_round.values() if len(v) == 2 and v["softgpu"] > 0]
+    return f"{min(ratios):.2f}–{max(ratios):.2f}" if ratios else "?"
+
 def rss(tool, scene, t):
     return max(r["max_rss_kib"] for r in runs(tool, scene, t)) / 1024
 
@@ -211,8 +219,9 @@ print(f"softgpu {revision} vs llvmpipe ({first['llvmpipe'].get('renderer', '?')}
       f"Load average (1, 5, 15 min) before: {load_before}, after: {load_after}.")
 print()
 print("| scene | size | shading | triangles | threads | softgpu ms | llvmpipe ms | ratio (llvmpipe/softgpu) "
-      "| softgpu frontend / backend ms | softgpu runs (min–max) | llvmpipe runs (min–max) | peak RSS softgpu / llvmpipe (MiB) |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| ratio per round (min–max) | softgpu frontend / backend ms | softgpu runs (min–max) | llvmpipe runs (min–max) "
+      "| peak RSS softgpu / llvmpipe (MiB) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for s in scenes:
     for t in threads:
         if not runs("softgpu", s, t) or not runs("llvmpipe", s, t):
@@ -222,7 +231,7 @@ for s in scenes:
             print(f"WARNING: {s}: softgpu has {a['triangles']} triangles, llvmpipe {b['triangles']}", file=sys.stderr)
         sg, lp = med("softgpu", s, t), med("llvmpipe", s, t)
         print(f"| {s} | {a['width']}x{a['height']} | {a['shading']} | {a['triangles']:,} | {t} | {sg:.1f} | {lp:.1f} "
-              f"| {lp / sg:.2f} | {med('softgpu', s, t, 'frontend_ms'):.1f} / {med('softgpu', s, t, 'backend_ms'):.1f} "
+              f"| {lp / sg:.2f} | {round_ratios(s, t)} | {med('softgpu', s, t, 'frontend_ms'):.1f} / {med('softgpu', s, t, 'backend_ms'):.1f} "
               f"| {spread('softgpu', s, t)} | {spread('llvmpipe', s, t)} "
               f"| {rss('softgpu', s, t):.0f} / {rss('llvmpipe', s, t):.0f} |")
 
