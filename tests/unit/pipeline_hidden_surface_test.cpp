@@ -221,6 +221,33 @@ TEST(PipelineHiddenSurface, HiZRejectsHiddenBlocksOfLargeTriangles) {
   }
 }
 
+TEST(PipelineHiddenSurface, HiZRejectsBehindTheClearedDepthAndKeepsWhatIsInFront) {
+  // The first draw of a pass meets only the cleared depth (the blocks' range before any
+  // write): a quad behind it is rejected block by block, one in front of it is drawn.
+  PipelineState s = standardState();
+  s.depth = {true, true, CompareOp::Less};
+  for (const double z : {0.7, 0.3}) {
+    std::vector<Vertex> v;
+    const vec4 a = windowToClip(0, 0, kW, kH, z), b = windowToClip(kW, 0, kW, kH, z);
+    const vec4 c = windowToClip(kW, kH, kW, kH, z), d = windowToClip(0, kH, kW, kH, z);
+    for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(2.0f, 0, 0, 0)});
+    Device device(DeviceOptions{.threads = 2});
+    TargetSpec spec = TargetSpec::sized(kW, kH, Format::D32_FLOAT);
+    spec.clearDepth = 0.5f;
+    const Frame f = drawVertices(device, spec, s, ColorShader{}, v);
+    const bool behind = z > 0.5;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) ASSERT_EQ(f.at(x, y).x, behind ? 0.0f : 2.0f) << z << ": " << x << "," << y;
+    if (behind) {
+      EXPECT_EQ(f.total().depthTestPasses, 0u);
+      EXPECT_GE(f.total().hiZRejectedBlocks, std::uint64_t(kW / 8 * kH / 8));
+    } else {
+      EXPECT_EQ(f.total().depthTestPasses, std::uint64_t(kW) * kH);
+      EXPECT_EQ(f.total().hiZRejectedBlocks, 0u);
+    }
+  }
+}
+
 TEST(PipelineHiddenSurface, HiZKeepsWhatCrossesTheStoredDepth) {
   // A flat quad at 0.5, then a plane tilted in x from 0.3 to 0.7 over the whole target: it
   // is visible exactly where its depth is below 0.5. Blocks entirely behind are rejected.

@@ -40,13 +40,20 @@ DepthBounds blockDepthBounds(const RasterPrimitive& t, std::int32_t x, std::int3
 
 }  // namespace
 
-void HierarchicalDepth::begin(const Rect& tile, const Image* depth) {
+void HierarchicalDepth::begin(const Rect& tile, const Image* depth, bool cleared) {
   tile_ = tile;
   depth_ = depth != nullptr && depth->format() == Format::D32_FLOAT ? depth : nullptr;
   if (!depth_) return;
   blocksX_ = (tile.width + kBlockSize - 1) / kBlockSize;
   const int blocksY = (tile.height + kBlockSize - 1) / kBlockSize;
-  blocks_.assign(static_cast<std::size_t>(blocksX_) * blocksY, Range{});
+  Range initial{};
+  if (cleared) {
+    // Every pixel of the tile holds the stored clear value: the first one's bits.
+    float value;
+    std::memcpy(&value, depth_->texel(tile.x, tile.y), sizeof value);
+    if (!std::isnan(value)) initial = {value, value, true};
+  }
+  blocks_.assign(static_cast<std::size_t>(blocksX_) * blocksY, initial);
 }
 
 bool HierarchicalDepth::appliesTo(const RasterPrimitive& t) const {

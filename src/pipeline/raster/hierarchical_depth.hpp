@@ -15,9 +15,11 @@ class HierarchicalDepth {
  public:
   /// Allocates for tiles of up to tileSize x tileSize pixels, so that frames do not.
   void reserve(int tileSize) { blocks_.reserve(static_cast<std::size_t>(tileSize / 8) * (tileSize / 8)); }
-  /// Starts a tile: every block's range is unknown. Hi-Z works only on D32F attachments
-  /// (smaller formats quantize the fragment's depth before comparing).
-  void begin(const Rect& tile, const Image* depth);
+  /// Starts a tile: every block's range is unknown, or with `cleared` (the tile's depth was
+  /// just cleared) the cleared value, so that no block is measured before it is written.
+  /// Hi-Z works only on D32F attachments (smaller formats quantize the fragment's depth
+  /// before comparing).
+  void begin(const Rect& tile, const Image* depth, bool cleared = false);
   bool enabled() const { return depth_ != nullptr; }
 
   /// Whether Hi-Z may reject blocks of this triangle: its draw tests depth early with a

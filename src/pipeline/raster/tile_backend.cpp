@@ -15,7 +15,7 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, con
   }
   const AttachmentSet& attachments = state.memory.begin(target, rect, bins.tileSize(), clear, store);
   // Hi-Z keeps per-pixel depth ranges: off for multisampled targets.
-  state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth);
+  state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth, clear.depth.has_value());
   state.visibility.begin(rect);
 
   bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
