@@ -115,14 +115,20 @@ TEST(PipelineHiddenSurface, SameImageWithAndWithoutForAnyThreadsAndTiles) {
   }
 }
 
+/// Appends two triangles covering the whole target, at depth zLeft on its left edge and zRight
+/// on its right (a tilted plane when they differ), every vertex carrying `tag`.
+void appendTargetQuad(std::vector<Vertex>& v, double zLeft, double zRight, float tag) {
+  const vec4 a = windowToClip(0, 0, kW, kH, zLeft), b = windowToClip(kW, 0, kW, kH, zRight);
+  const vec4 c = windowToClip(kW, kH, kW, kH, zRight), d = windowToClip(0, kH, kW, kH, zLeft);
+  for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(tag, 0, 0, 0)});
+}
+
 /// `layers` full-target quads, the first at depth 0.9 and each next one nearer.
 std::vector<Vertex> farToNearLayers(int layers) {
   std::vector<Vertex> v;
   for (int k = 0; k < layers; ++k) {
     const double z = 0.9 - 0.8 * k / layers;
-    const vec4 a = windowToClip(0, 0, kW, kH, z), b = windowToClip(kW, 0, kW, kH, z);
-    const vec4 c = windowToClip(kW, kH, kW, kH, z), d = windowToClip(0, kH, kW, kH, z);
-    for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(float(k), 0, 0, 0)});
+    appendTargetQuad(v, z, z, float(k));
   }
   return v;
 }
@@ -194,11 +200,7 @@ TEST(PipelineHiddenSurface, HiZRejectsHiddenBlocksOfLargeTriangles) {
     PipelineState s = standardState();
     s.depth = {true, true, op};
     std::vector<Vertex> v;
-    for (const double z : {reverse ? 0.7 : 0.3, reverse ? 0.3 : 0.7}) {
-      const vec4 a = windowToClip(0, 0, kW, kH, z), b = windowToClip(kW, 0, kW, kH, z);
-      const vec4 c = windowToClip(kW, kH, kW, kH, z), d = windowToClip(0, kH, kW, kH, z);
-      for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(z > 0.5 ? 1.0f : 2.0f, 0, 0, 0)});
-    }
+    for (const double z : {reverse ? 0.7 : 0.3, reverse ? 0.3 : 0.7}) appendTargetQuad(v, z, z, z > 0.5 ? 1.0f : 2.0f);
     const Buffer buffer = Buffer::fromVector(v);
     Device device(DeviceOptions{.threads = 2, .hiddenSurfaceRemoval = false});
     const Pipeline<ColorShader> p = device.createPipeline(s, ColorShader{});
@@ -228,9 +230,7 @@ TEST(PipelineHiddenSurface, HiZRejectsBehindTheClearedDepthAndKeepsWhatIsInFront
   s.depth = {true, true, CompareOp::Less};
   for (const double z : {0.7, 0.3}) {
     std::vector<Vertex> v;
-    const vec4 a = windowToClip(0, 0, kW, kH, z), b = windowToClip(kW, 0, kW, kH, z);
-    const vec4 c = windowToClip(kW, kH, kW, kH, z), d = windowToClip(0, kH, kW, kH, z);
-    for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(2.0f, 0, 0, 0)});
+    appendTargetQuad(v, z, z, 2.0f);
     Device device(DeviceOptions{.threads = 2});
     TargetSpec spec = TargetSpec::sized(kW, kH, Format::D32_FLOAT);
     spec.clearDepth = 0.5f;
@@ -254,13 +254,8 @@ TEST(PipelineHiddenSurface, HiZKeepsWhatCrossesTheStoredDepth) {
   PipelineState s = standardState();
   s.depth = {true, true, CompareOp::Less};
   std::vector<Vertex> v;
-  const auto quad = [&](double zLeft, double zRight, float tag) {
-    const vec4 a = windowToClip(0, 0, kW, kH, zLeft), b = windowToClip(kW, 0, kW, kH, zRight);
-    const vec4 c = windowToClip(kW, kH, kW, kH, zRight), d = windowToClip(0, kH, kW, kH, zLeft);
-    for (const vec4& p : {a, b, c, a, c, d}) v.push_back({p, vec4(tag, 0, 0, 0)});
-  };
-  quad(0.5, 0.5, 1.0f);
-  quad(0.3, 0.7, 2.0f);
+  appendTargetQuad(v, 0.5, 0.5, 1.0f);
+  appendTargetQuad(v, 0.3, 0.7, 2.0f);
   Device device(DeviceOptions{.threads = 2});
   const Frame f = drawVertices(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), s, ColorShader{}, v);
   for (int y = 0; y < kH; ++y)
