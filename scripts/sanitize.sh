@@ -3,8 +3,9 @@
 #   address,undefined: every unit test (softgpu_tests);
 #   thread: the tests that render with several worker threads, built alone as
 #           softgpu_thread_tests: PipelineApi.Thread* (compares 1, 2, 3 and 8 threads),
-#           PipelineAllocation (renders with 2), PipelineHiddenSurface (1 to 3) and
-#           BinFlush (mid-pass backend runs, 1 and 3 threads).
+#           PipelineAllocation (renders with 2), PipelineHiddenSurface (1 to 3),
+#           BinFlush (mid-pass backend runs, 1 and 3 threads) and RuntimeThreadPool (the
+#           workers' spin and sleep).
 # The llvmpipe oracle and CLI tests run in scripts/test.sh only: OSMesa's own allocations
 # are not ours to check, and the CLI tests exercise the same library code.
 # Usage: scripts/sanitize.sh [address|thread]...   (default: both)
@@ -17,7 +18,7 @@ for kind in "${kinds[@]}"; do
   case "$kind" in
     address) flags="address,undefined"; target=softgpu_tests; filter="*" ;;
     thread) flags="thread"; target=softgpu_thread_tests
-            filter="PipelineApi.Thread*:PipelineAllocation.*:PipelineHiddenSurface.*:BinFlush.*" ;;
+            filter="PipelineApi.Thread*:PipelineAllocation.*:PipelineHiddenSurface.*:BinFlush.*:RuntimeThreadPool.*" ;;
     *) echo "sanitize.sh: unknown sanitizer '$kind' (address or thread)" >&2; exit 2 ;;
   esac
   build="$root/build/sanitize-$kind"

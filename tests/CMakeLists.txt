@@ -28,12 +28,12 @@ softgpu_apply_options(softgpu_tests)
 gtest_discover_tests(softgpu_tests DISCOVERY_TIMEOUT 60)
 
 # The tests that render with several worker threads, alone: what scripts/sanitize.sh runs under
-# ThreadSanitizer, so that build compiles four test files rather than all of them. They also
+# ThreadSanitizer, so that build compiles five test files rather than all of them. They also
 # run in softgpu_tests, hence not registered with CTest and not built by default.
 add_executable(softgpu_thread_tests EXCLUDE_FROM_ALL
                unit/pipeline_api_test.cpp unit/pipeline_allocation_test.cpp
                unit/pipeline_hidden_surface_test.cpp unit/pipeline_bin_flush_test.cpp
-               support/pipeline_test_util.cpp)
+               unit/runtime_thread_pool_test.cpp support/pipeline_test_util.cpp)
 target_link_libraries(softgpu_thread_tests PRIVATE softgpu GTest::gtest_main)
 target_include_directories(softgpu_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(softgpu_thread_tests PRIVATE SOFTGPU_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

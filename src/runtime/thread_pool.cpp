@@ -1,7 +1,30 @@
 // Worker threads for parallel loops (see thread_pool.hpp).
 #include "thread_pool.hpp"
 
+#include <chrono>
+#include <immintrin.h>
+
 namespace softgpu::detail {
+
+namespace {
+
+/// How long a thread spins before it sleeps: longer than the serial gaps between a frame's
+/// loops, short enough that an idle pool gives its cores back at once.
+constexpr std::chrono::microseconds kSpin{100};
+
+/// Spins until done() or kSpin has passed; whether done() became true.
+template <class Done> bool spinUntil(Done&& done) {
+  const auto deadline = std::chrono::steady_clock::now() + kSpin;
+  while (true) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      _mm_pause();
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return done();
+  }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
@@ -11,6 +34,7 @@ ThreadPool::~ThreadPool() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
+    published_.store(~0u, std::memory_order_release);
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -40,9 +64,15 @@ void ThreadPool::run(int count, Task task, void* context) {
     generation = ++generation_;
     remaining_.store(count, std::memory_order_relaxed);
     next_.store(std::uint64_t{generation} << 32, std::memory_order_relaxed);
+    published_.store(generation, std::memory_order_release);
   }
-  wake_.notify_all();
+  wake_.notify_all();  // no system call when every worker is still spinning
   drain(job, generation, 0);
+  awaitRemaining();
+}
+
+void ThreadPool::awaitRemaining() {
+  if (spinUntil([&] { return remaining_.load(std::memory_order_acquire) == 0; })) return;
   for (int left = remaining_.load(std::memory_order_acquire); left != 0; left = remaining_.load(std::memory_order_acquire))
     remaining_.wait(left, std::memory_order_acquire);
 }
@@ -50,6 +80,7 @@ void ThreadPool::run(int count, Task task, void* context) {
 void ThreadPool::workerLoop(int worker) {
   std::uint32_t seen = 0;
   while (true) {
+    spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; });
     Job job;
     {
       std::unique_lock lock(mutex_);

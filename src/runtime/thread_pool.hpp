@@ -1,5 +1,9 @@
 // A fixed set of worker threads that run parallel loops. The calling thread takes part as
 // worker 0, so a pool of one thread runs everything inline (the synchronous mode).
+//
+// Between loops a thread spins for a short while before it sleeps: a frame runs several
+// loops a few microseconds apart (the frontend's stages, then the tiles), and waking a
+// sleeping thread takes 25-90 us in our VM, as long as a small draw's whole stage.
 #pragma once
 
 #include <atomic>
@@ -37,6 +41,8 @@ class ThreadPool {
   void workerLoop(int worker);
   /// Runs tasks of the job until its generation has none left to take.
   void drain(const Job& job, std::uint32_t generation, int worker);
+  /// Waits for all tasks of the current run to finish (run's calling thread).
+  void awaitRemaining();
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -45,6 +51,8 @@ class ThreadPool {
   Job job_;
   std::uint32_t generation_ = 0;
   bool stopping_ = false;
+  /// generation_, and ~0 once stopping: what a spinning worker watches without the lock.
+  std::atomic<std::uint32_t> published_{0};
   /// (generation << 32) | the next task index. A worker that wakes after its generation's
   /// tasks are all taken finds another generation or no index left, and takes nothing.
   std::atomic<std::uint64_t> next_{0};

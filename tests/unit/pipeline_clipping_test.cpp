@@ -377,6 +377,15 @@ TEST(PipelineClipping, NonFiniteVerticesAreSkippedAndCounted) {
       EXPECT_EQ(f.total().primitivesInvalid, 1u) << "value " << k << " slot " << slot;
       EXPECT_EQ(f.total().primitivesRasterized, 0u);
     }
+  // Its other two vertices outside one plane (left, past the guard band) do not make it a
+  // culled triangle: it is still invalid.
+  for (std::size_t k = 0; k < bad.size(); ++k) {
+    const std::vector<vec4> tri{{-400.0f, -0.5f, 0.5f, 1}, bad[k], {-300.0f, 0.5f, 0.5f, 1}};
+    Frame f;
+    coverageOf(tri, standardState(), TargetSpec::sized(kW, kH), &f);
+    EXPECT_EQ(f.total().primitivesInvalid, 1u) << "value " << k;
+    EXPECT_EQ(f.total().primitivesCulled, 0u) << "value " << k;
+  }
   // In a draw with good triangles around it, only the bad one is skipped.
   std::vector<vec4> three{a, b, c, {kNaN, 0, 0, 1}, b, c, a, c, b};
   Frame f;

@@ -162,6 +162,27 @@ TEST(PipelineDepthClamp, TrianglesCrossingNearAndFarRenderClampedInsteadOfClippe
     }
 }
 
+TEST(PipelineDepthClamp, TrianglesWhollyBeyondNearOrFarAreKept) {
+  // Every vertex outside the same depth plane: culled without depth clamp, drawn at the
+  // viewport's nearest or farthest depth with it.
+  for (const double z : {-0.5, 1.5}) {
+    const std::vector<Vertex> tri = {{windowToClip(4.0, 4.0, kW, kH, z), {}},
+                                     {windowToClip(60.0, 4.0, kW, kH, z), {}},
+                                     {windowToClip(4.0, 60.0, kW, kH, z), {}}};
+    for (bool clampOn : {false, true}) {
+      PipelineState s = standardState();
+      s.depth = {true, true, CompareOp::Always};
+      s.depthClampEnable = clampOn;
+      const Frame f = drawVertices(sharedDevice(), TargetSpec::sized(kW, kH, Format::D32_FLOAT), s, IdShader{}, tri);
+      EXPECT_EQ(f.at(10, 10).x != 0.0f, clampOn) << "z " << z << " clamp " << clampOn;
+      if (clampOn) {
+        EXPECT_EQ(f.depthAt(10, 10), z < 0 ? 0.0f : 1.0f) << "z " << z;
+      }
+      EXPECT_EQ(f.total().primitivesCulled, clampOn ? 0u : 1u) << "z " << z << " clamp " << clampOn;
+    }
+  }
+}
+
 TEST(PipelineDepthClamp, LinesAndPointsBeyondNearAndFarAreKept) {
   PipelineState lines = standardState(Topology::LineList), points = standardState(Topology::PointList);
   for (PipelineState* s : {&lines, &points}) {

@@ -330,7 +330,16 @@ class PrimitiveProcessor {
   /// a triangle inside the guard band takes the precomputed outcodes and window positions.
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c, const VertexPrep& pa,
                 const VertexPrep& pb, const VertexPrep& pc) {
-    if ((pa.code | pb.code | pc.code) != 0 || state_.polygonMode != PolygonMode::Fill) return triangle(id, a, b, c);
+    if ((pa.code | pb.code | pc.code) != 0 || state_.polygonMode != PolygonMode::Fill) {
+      // Wholly outside one plane of the view volume, by the prepared outcodes: what the general
+      // path would find after computing them again (a non-finite vertex has no plane bits, so
+      // its triangle still goes there to be counted invalid).
+      if ((pa.code & pb.code & pc.code & activePlanes_) != 0) {
+        ++stats_.primitivesCulled;
+        return;
+      }
+      return triangle(id, a, b, c);
+    }
     const vec4 p[3] = {position(a), position(b), position(c)};
     const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     RasterPrimitive* prim = beginPrimitive();
