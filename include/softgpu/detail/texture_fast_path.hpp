@@ -2,9 +2,10 @@
 // sRGB) filtered linearly within each level (bilinear or trilinear), wrapped by repeat,
 // mirrored repeat or clamp to edge, without comparison, anisotropy, offsets or
 // unnormalized coordinates. It computes what the general kernel (texture_sampling.hpp) does
-// for these states, with the same arithmetic, but without its per-tap masks (border texels,
-// nearest lanes) and with all the texel reads of both levels issued before any is decoded,
-// so that their cache misses overlap.
+// for these states, with the same taps, weights and order, but without its per-tap masks
+// (border texels, nearest lanes), with all the texel reads of both levels issued before any
+// is decoded, so that their cache misses overlap, and with UNORM channels scaled to [0, 1]
+// once after the sum instead of at every tap (a result differs by rounding only).
 #pragma once
 
 #include <bit>
@@ -96,22 +97,38 @@ Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const Leve
   return fp;
 }
 
-template <class F> vec4T<F> decodeRgba8(const IntT<F>& w, bool srgb) {
-  constexpr float k = 1.0f / 255.0f;
-  const F alpha = toFloat<F>((w >> 24) & 255) * k;
+/// The channels of packed RGBA8 texels as the filter sums them: each UNORM channel as its
+/// bits in place (byte value times 1, 2^8, 2^16; alpha shifted down), which a conversion
+/// takes exactly and finishFilter scales to [0, 1] once after filtering, so the filter has
+/// one mask and no multiply per channel and tap; sRGB color decoded to [0, 1].
+template <class F> vec4T<F> unpackRgba8(const IntT<F>& w, bool srgb) {
+  const F alpha = toFloat<F>((w >> 24) & 255);
   if (srgb) return {srgbDecodeLanes<F>(w & 255), srgbDecodeLanes<F>((w >> 8) & 255), srgbDecodeLanes<F>((w >> 16) & 255), alpha};
-  return {toFloat<F>(w & 255) * k, toFloat<F>((w >> 8) & 255) * k, toFloat<F>((w >> 16) & 255) * k, alpha};
+  return {toFloat<F>(w & 0xFF), toFloat<F>(w & 0xFF00), toFloat<F>(w & 0xFF0000), alpha};
 }
 
-/// The bilinear sum of the spec's "Texel Filtering", taps in the general kernel's order.
+/// The bilinear sum of the spec's "Texel Filtering", taps in the general kernel's order, in
+/// unpackRgba8's units.
 template <class F> vec4T<F> filterFootprint(const Footprint<F>& fp, bool srgb) {
   vec4T<F> sum{F(0.0f)};
 #pragma GCC unroll 4
   for (int t = 0; t < 4; ++t) {
     const F wu = (t & 1) ? fp.fracU : F(1.0f) - fp.fracU;
     const F wv = (t >> 1) ? fp.fracV : F(1.0f) - fp.fracV;
-    sum += decodeRgba8<F>(fp.texel[t], srgb) * (wu * wv);
+    sum += unpackRgba8<F>(fp.texel[t], srgb) * (wu * wv);
   }
+  return sum;
+}
+
+/// A filtered sum in unpackRgba8's units, scaled to [0, 1].
+template <class F> vec4T<F> finishFilter(vec4T<F> sum, bool srgb) {
+  constexpr float k = 1.0f / 255.0f;
+  if (!srgb) {
+    sum.x *= k;
+    sum.y *= k / 256.0f;
+    sum.z *= k / 65536.0f;
+  }
+  sum.w *= k;
   return sum;
 }
 
@@ -128,12 +145,12 @@ vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, co
                           std::has_single_bit(static_cast<unsigned>(tex.levelTable().height[0]));
   const Footprint<F> hiTaps =
       readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.hi), coord.x, coord.y, powerOfTwo);
-  if (!any(m.blend > F(0.0f))) return filterFootprint(hiTaps, srgb);
+  if (!any(m.blend > F(0.0f))) return finishFilter(filterFootprint(hiTaps, srgb), srgb);
   // Both levels' texels are read before either is filtered, so their gathers overlap.
   const Footprint<F> loTaps = readFootprint(tex, s, gatherLevel<F>(tex.levelTable(), m.lo), coord.x, coord.y, powerOfTwo);
   const vec4T<F> hi = filterFootprint(hiTaps, srgb);
   const vec4T<F> lo = filterFootprint(loTaps, srgb);
-  return hi + (lo - hi) * m.blend;
+  return finishFilter(hi + (lo - hi) * m.blend, srgb);
 }
 
 }  // namespace softgpu::detail
