@@ -214,8 +214,20 @@ VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> re
 /// Shaded vertices per vertex-shading task, and primitives per frontend chunk: large enough
 /// to amortize a task, small enough to balance two to dozens of workers.
 constexpr std::uint32_t kVerticesPerTask = 2048;
+constexpr std::uint32_t kMinVerticesPerTask = 512;
 constexpr std::uint32_t kMinPrimitivesPerChunk = 2048;
 constexpr std::uint32_t kMaxPrimitivesPerChunk = 16384;
+
+/// `items` split into tasks of equal size, about `preferred` (at least `least`) items each,
+/// as many tasks as workers or a multiple of them when there are few: 3 tasks on 2 workers
+/// take as long as 4, so a small draw (a few thousand triangles) would otherwise leave a
+/// worker idle for a third of its frontend.
+std::uint32_t itemsPerTask(std::uint32_t items, std::uint32_t preferred, std::uint32_t least, int workers) {
+  const std::uint32_t w = static_cast<std::uint32_t>(std::max(workers, 1));
+  std::uint32_t tasks = std::max<std::uint32_t>(1, (items + preferred - 1) / preferred);
+  if (w > 1 && tasks < 8 * w) tasks = std::min((tasks + w - 1) / w * w, std::max<std::uint32_t>(1, items / least));
+  return std::max<std::uint32_t>(1, (items + tasks - 1) / tasks);
+}
 
 /// Primitives per group: a draw's primitives are set up and binned a group at a time, and
 /// the bins may be flushed between groups (BinFlusher). Groups do not depend on the thread
@@ -227,7 +239,8 @@ constexpr std::uint32_t kPrimitivesPerGroup = 1u << 17;
 /// load). The chunking never changes the order in which a tile sees its primitives.
 std::uint32_t primitivesPerChunk(std::uint32_t primitives, int workers) {
   const std::uint32_t balanced = primitives / (8u * static_cast<std::uint32_t>(std::max(workers, 1)));
-  return std::clamp(balanced, kMinPrimitivesPerChunk, kMaxPrimitivesPerChunk);
+  const std::uint32_t preferred = std::clamp(balanced, kMinPrimitivesPerChunk, kMaxPrimitivesPerChunk);
+  return itemsPerTask(primitives, preferred, kMinPrimitivesPerChunk / 2, workers);
 }
 
 /// The viewports a draw's primitives select from, each with its scissor and clip planes.
@@ -585,7 +598,9 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const std::uint32_t primitives = runs[runCount].firstPrimitive;
   stats.verticesIn += std::uint64_t(d.count) * d.instanceCount;
   stats.primitivesIn += std::uint64_t(primitives) * d.instanceCount;
-  const int vertexTasks = static_cast<int>((slots.uniqueCount + kVerticesPerTask - 1) / kVerticesPerTask);
+  const std::uint32_t verticesPerTask =
+      itemsPerTask(slots.uniqueCount, kVerticesPerTask, kMinVerticesPerTask, target.pool.size());
+  const int vertexTasks = static_cast<int>((slots.uniqueCount + verticesPerTask - 1) / verticesPerTask);
   const std::uint32_t groupPrimitives = std::min(primitives, kPrimitivesPerGroup);
   const std::uint32_t perChunk = primitivesPerChunk(groupPrimitives, target.pool.size());
   const int chunksPerGroup = static_cast<int>((groupPrimitives + perChunk - 1) / perChunk);
@@ -599,8 +614,8 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   for (std::uint32_t instance = 0; instance < d.instanceCount; ++instance) {
     float* shaded = mainArena.allocate<float>(stride * slots.uniqueCount);
     target.pool.parallelFor(vertexTasks, [&](int task, int) {
-      const std::uint32_t first = task * kVerticesPerTask;
-      const std::uint32_t count = std::min(kVerticesPerTask, slots.uniqueCount - first);
+      const std::uint32_t first = task * verticesPerTask;
+      const std::uint32_t count = std::min(verticesPerTask, slots.uniqueCount - first);
       in.draw->kernels->vertex(in.draw->shader, in.fetch, slots.unique + first, count, d.firstInstance + instance,
                                shaded + first * stride, stride);
       if (prep)
