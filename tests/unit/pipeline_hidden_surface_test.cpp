@@ -231,7 +231,7 @@ TEST(PipelineHiddenSurface, HiZRejectsBehindTheClearedDepthAndKeepsWhatIsInFront
   for (const double z : {0.7, 0.3}) {
     std::vector<Vertex> v;
     appendTargetQuad(v, z, z, 2.0f);
-    Device device(DeviceOptions{.threads = 2});
+    Device device(DeviceOptions{.threads = 2, .hiddenSurfaceRemoval = false});
     TargetSpec spec = TargetSpec::sized(kW, kH, Format::D32_FLOAT);
     spec.clearDepth = 0.5f;
     const Frame f = drawVertices(device, spec, s, ColorShader{}, v);
@@ -256,7 +256,7 @@ TEST(PipelineHiddenSurface, HiZKeepsWhatCrossesTheStoredDepth) {
   std::vector<Vertex> v;
   appendTargetQuad(v, 0.5, 0.5, 1.0f);
   appendTargetQuad(v, 0.3, 0.7, 2.0f);
-  Device device(DeviceOptions{.threads = 2});
+  Device device(DeviceOptions{.threads = 2, .hiddenSurfaceRemoval = false});
   const Frame f = drawVertices(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), s, ColorShader{}, v);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
@@ -265,6 +265,40 @@ TEST(PipelineHiddenSurface, HiZKeepsWhatCrossesTheStoredDepth) {
       ASSERT_EQ(f.at(x, y).x, z < 0.5 ? 2.0f : 1.0f) << x << "," << y;
     }
   EXPECT_GT(f.total().hiZRejectedBlocks, 0u);
+}
+
+TEST(PipelineHiddenSurface, HiZServesThePrimitivesShadedAtOnce) {
+  // With hidden surface removal, a hidden opaque quad is deferred: its visibility pass finds
+  // it hidden without asking Hi-Z. A blended quad is shaded at once, so Hi-Z rejects its
+  // blocks behind the opaque one. Both leave the near quad's pixels.
+  PipelineState opaque = standardState();
+  opaque.depth = {true, true, CompareOp::Less};
+  PipelineState blended = opaque;
+  blended.colorBlend.attachments[0] = ColorBlendAttachment::additive();
+  std::vector<Vertex> v;
+  appendTargetQuad(v, 0.3, 0.3, 2.0f);
+  appendTargetQuad(v, 0.7, 0.7, 1.0f);
+  const Buffer buffer = Buffer::fromVector(v);
+  Device device(DeviceOptions{.threads = 2});
+  for (const bool blend : {false, true}) {
+    const Pipeline<ColorShader> near = device.createPipeline(opaque, ColorShader{});
+    const Pipeline<ColorShader> far = device.createPipeline(blend ? blended : opaque, ColorShader{});
+    const Frame f = runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
+      cb.bindPipeline(near);
+      cb.bindVertexBuffer(0, buffer);
+      cb.draw(6);
+      cb.bindPipeline(far);
+      cb.draw(6, 1, 6);
+    });
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) ASSERT_EQ(f.at(x, y).x, 2.0f) << "blend " << blend << " at " << x << "," << y;
+    EXPECT_EQ(f.drawStats[1].depthTestPasses, 0u) << "blend " << blend;
+    if (blend) {
+      EXPECT_GE(f.drawStats[1].hiZRejectedBlocks, std::uint64_t(kW / 8 * kH / 8));
+    } else {
+      EXPECT_EQ(f.drawStats[1].hiZRejectedBlocks, 0u);
+    }
+  }
 }
 
 }  // namespace

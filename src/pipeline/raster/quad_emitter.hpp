@@ -41,7 +41,10 @@ class QuadEmitter {
         tileRight_(tile.visibility.tile().x + tile.visibility.tile().width),
         tileBottom_(tile.visibility.tile().y + tile.visibility.tile().height),
         kernel_(primitive.draw->kernels->fragment),
-        testsHiZ_(tile.hiZ.appliesTo(primitive)),
+        // A deferred primitive does not ask Hi-Z: its visibility pass tests a block's depth
+        // row by row for about what a query costs (a block written since it was last measured
+        // adds a 64-texel measurement), so Hi-Z serves the primitives shaded at once.
+        testsHiZ_(owner == 0 && tile.hiZ.appliesTo(primitive)),
         writesDepth_(tile.hiZ.enabled() && primitive.draw->state->depth.testEnable &&
                      primitive.draw->state->depth.writeEnable),
         releases_(owner == 0 && !tile.visibility.empty()), samples_(attachments.samples) {}
