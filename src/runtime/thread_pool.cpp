@@ -2,7 +2,9 @@
 #include "thread_pool.hpp"
 
 #include <chrono>
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#endif
 
 namespace softgpu::detail {
 
@@ -12,13 +14,21 @@ namespace {
 /// loops, short enough that an idle pool gives its cores back at once.
 constexpr std::chrono::microseconds kSpin{100};
 
+/// Tells the core that this thread is spinning (it yields the core's resources to the
+/// other hardware thread and saves power).
+inline void spinPause() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
 /// Spins until done() or kSpin has passed; whether done() became true.
 template <class Done> bool spinUntil(Done&& done) {
   const auto deadline = std::chrono::steady_clock::now() + kSpin;
   while (true) {
     for (int i = 0; i < 64; ++i) {
       if (done()) return true;
-      _mm_pause();
+      spinPause();
     }
     if (std::chrono::steady_clock::now() >= deadline) return done();
   }

@@ -133,6 +133,19 @@ std::vector<Vertex> farToNearLayers(int layers) {
   return v;
 }
 
+/// One pass of two draws from one vertex buffer: `first` draws its first `firstCount`
+/// vertices, then `second` the `secondCount` after them.
+Frame drawTwice(Device& device, const Buffer& buffer, const Pipeline<ColorShader>& first, std::uint32_t firstCount,
+                const Pipeline<ColorShader>& second, std::uint32_t secondCount) {
+  return runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
+    cb.bindPipeline(first);
+    cb.bindVertexBuffer(0, buffer);
+    cb.draw(firstCount);
+    cb.bindPipeline(second);
+    cb.draw(secondCount, 1, firstCount);
+  });
+}
+
 TEST(PipelineHiddenSurface, OverdrawIsShadedOncePerPixel) {
   PipelineState s = standardState();
   s.depth = {true, true, CompareOp::Less};
@@ -164,13 +177,8 @@ TEST(PipelineHiddenSurface, BlendingAndMaskedWritesSeeTheColorsBeneath) {
   const Pipeline<ColorShader> opaque = device.createPipeline(s, ColorShader{});
   const Pipeline<ColorShader> masked = device.createPipeline(maskedState, ColorShader{});
   const Buffer layers = Buffer::fromVector(farToNearLayers(3));
-  const Frame f = runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
-    cb.bindPipeline(opaque);
-    cb.bindVertexBuffer(0, layers);
-    cb.draw(12);  // layers 0 and 1: layer 1 wins
-    cb.bindPipeline(masked);
-    cb.draw(6, 1, 12);  // layer 2 writes only green
-  });
+  // Layers 0 and 1 (layer 1 wins), then layer 2, which writes only green.
+  const Frame f = drawTwice(device, layers, opaque, 12, masked, 6);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       ASSERT_EQ(f.at(x, y).x, 1.0f) << x << "," << y;  // red of layer 1 beneath
@@ -181,13 +189,7 @@ TEST(PipelineHiddenSurface, BlendingAndMaskedWritesSeeTheColorsBeneath) {
   blendState.depth = {true, false, CompareOp::Always};
   blendState.colorBlend.attachments[0] = ColorBlendAttachment::additive();
   const Pipeline<ColorShader> additive = device.createPipeline(blendState, ColorShader{});
-  const Frame g = runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
-    cb.bindPipeline(opaque);
-    cb.bindVertexBuffer(0, layers);
-    cb.draw(12);
-    cb.bindPipeline(additive);
-    cb.draw(6, 1, 12);
-  });
+  const Frame g = drawTwice(device, layers, opaque, 12, additive, 6);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) ASSERT_EQ(g.at(x, y).x, 3.0f) << x << "," << y;
 }
@@ -283,13 +285,7 @@ TEST(PipelineHiddenSurface, HiZServesThePrimitivesShadedAtOnce) {
   for (const bool blend : {false, true}) {
     const Pipeline<ColorShader> near = device.createPipeline(opaque, ColorShader{});
     const Pipeline<ColorShader> far = device.createPipeline(blend ? blended : opaque, ColorShader{});
-    const Frame f = runPass(device, TargetSpec::sized(kW, kH, Format::D32_FLOAT), [&](CommandBuffer& cb) {
-      cb.bindPipeline(near);
-      cb.bindVertexBuffer(0, buffer);
-      cb.draw(6);
-      cb.bindPipeline(far);
-      cb.draw(6, 1, 6);
-    });
+    const Frame f = drawTwice(device, buffer, near, 6, far, 6);
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) ASSERT_EQ(f.at(x, y).x, 2.0f) << "blend " << blend << " at " << x << "," << y;
     EXPECT_EQ(f.drawStats[1].depthTestPasses, 0u) << "blend " << blend;

@@ -44,17 +44,26 @@ TEST(RuntimeThreadPool, BackToBackLoopsWhileTheWorkersStillSpin) {
 }
 
 TEST(RuntimeThreadPool, WakesWorkersThatWentToSleep) {
-  // Gaps longer than the spin: each loop wakes the workers from their sleep.
+  // Gaps longer than the spin put the worker to sleep. Each loop's first task waits until
+  // the second has started, which only the woken worker can take: a lost wake-up fails.
   ThreadPool pool(2);
-  std::atomic<int> byWorker1{0};
   for (int loop = 0; loop < 20; ++loop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    pool.parallelFor(64, [&](int, int worker) {
-      if (worker == 1) byWorker1.fetch_add(1, std::memory_order_relaxed);
-      std::this_thread::sleep_for(std::chrono::microseconds(50));  // long enough for the worker to join
+    std::atomic<int> started{0};
+    std::atomic<bool> timedOut{false};
+    pool.parallelFor(2, [&](int, int) {
+      started.fetch_add(1);
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (started.load() < 2) {
+        if (std::chrono::steady_clock::now() > deadline) {
+          timedOut = true;
+          return;
+        }
+        std::this_thread::yield();
+      }
     });
+    ASSERT_FALSE(timedOut.load()) << "loop " << loop << ": the sleeping worker never took the second task";
   }
-  EXPECT_GT(byWorker1.load(), 0) << "the second thread never took a task";
 }
 
 TEST(RuntimeThreadPool, DestroysAPoolWhoseWorkersSpinOrSleep) {
