@@ -44,7 +44,7 @@ ThreadPool::~ThreadPool() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
-    published_.store(~0u, std::memory_order_release);
+    generation_.fetch_add(1, std::memory_order_release);  // ends the workers' spin
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -71,10 +71,9 @@ void ThreadPool::run(int count, Task task, void* context) {
   {
     std::lock_guard lock(mutex_);
     job_ = job;
-    generation = ++generation_;
+    generation = generation_.fetch_add(1, std::memory_order_release) + 1;
     remaining_.store(count, std::memory_order_relaxed);
     next_.store(std::uint64_t{generation} << 32, std::memory_order_relaxed);
-    published_.store(generation, std::memory_order_release);
   }
   wake_.notify_all();  // no system call when every worker is still spinning
   drain(job, generation, 0);
@@ -90,13 +89,13 @@ void ThreadPool::awaitRemaining() {
 void ThreadPool::workerLoop(int worker) {
   std::uint32_t seen = 0;
   while (true) {
-    spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; });
+    spinUntil([&] { return generation_.load(std::memory_order_acquire) != seen; });
     Job job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+      wake_.wait(lock, [&] { return stopping_ || generation_.load(std::memory_order_relaxed) != seen; });
       if (stopping_) return;
-      seen = generation_;
+      seen = generation_.load(std::memory_order_relaxed);
       job = job_;
     }
     drain(job, seen, worker);

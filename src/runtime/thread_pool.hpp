@@ -47,12 +47,12 @@ class ThreadPool {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  // Guarded by mutex_: the current job, its generation (one per run), and the stop flag.
+  // Guarded by mutex_: the current job and the stop flag.
   Job job_;
-  std::uint32_t generation_ = 0;
   bool stopping_ = false;
-  /// generation_, and ~0 once stopping: what a spinning worker watches without the lock.
-  std::atomic<std::uint32_t> published_{0};
+  /// One per run, and one more when stopping; written under mutex_, and atomic so that a
+  /// spinning worker can watch it without the lock.
+  std::atomic<std::uint32_t> generation_{0};
   /// (generation << 32) | the next task index. A worker that wakes after its generation's
   /// tasks are all taken finds another generation or no index left, and takes nothing.
   std::atomic<std::uint64_t> next_{0};
