@@ -152,8 +152,9 @@ struct VertexData {
     }
     layout.bindings = {{0, kStride, InputRate::Vertex}};
     layout.attributes = {{0, 0, VertexFormat::Float4, 0}, {1, 0, VertexFormat::Float3, 16}};
-    fetch.layout = &layout;
-    fetch.streams[0] = {reinterpret_cast<const std::byte*>(vertices.data()), vertices.size() * sizeof(float)};
+    std::array<VertexStream, kMaxVertexBindings> streams{};
+    streams[0] = {reinterpret_cast<const std::byte*>(vertices.data()), vertices.size() * sizeof(float)};
+    fetch = makeVertexFetch(layout, streams);
   }
 };
 

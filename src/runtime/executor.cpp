@@ -187,8 +187,7 @@ DrawInput Executor::drawInput(const PipelineBase& pipeline, const void* uniforms
   if (pass.target.depth) context->depthFormat = pass.target.depth->format();
   DrawInput input;
   input.draw = context;
-  input.fetch.layout = &pipeline.state().vertexLayout;
-  input.fetch.streams = streams;
+  input.fetch = makeVertexFetch(pipeline.state().vertexLayout, streams);
   input.indices = indices;
   return input;
 }

@@ -24,14 +24,32 @@ struct VertexStream {
   std::size_t size = 0;
 };
 
-/// Everything vertex fetch needs for one draw.
-struct VertexFetch {
-  const VertexLayout* layout = nullptr;
-  std::array<VertexStream, kMaxVertexBindings> streams{};
+/// One attribute's fetch, resolved for a draw from the layout and the bound buffers, so that
+/// a vertex's fetch neither searches the bindings nor recomputes the buffer's bounds.
+struct AttributeFetch {
+  const std::byte* data = nullptr;  ///< the attribute of element 0: its stream's data plus its offset
+  std::uint64_t stride = 0;
+  /// Elements whose attribute lies wholly inside the buffer; the others read as zero (robust
+  /// buffer access).
+  std::uint64_t elements = 0;
+  std::uint32_t location = 0;
+  VertexFormat format = VertexFormat::Float3;
+  bool perInstance = false;
+  bool bound = false;  ///< false when no binding describes the attribute's: it reads (0, 0, 0, 1)
 };
 
+/// Everything vertex fetch needs for one draw: its attributes in the layout's order.
+struct VertexFetch {
+  std::array<AttributeFetch, kMaxVertexAttributes> attributes{};
+  int attributeCount = 0;
+};
+
+/// Resolves the layout's attributes against the streams bound at its bindings (streams[b]
+/// for binding b). Implemented in src/pipeline/frontend/vertex_fetch.cpp.
+VertexFetch makeVertexFetch(const VertexLayout& layout, const std::array<VertexStream, kMaxVertexBindings>& streams);
+
 /// Decodes the attributes of one vertex into out[location] (robust: bytes outside the
-/// bound buffer read as zero). Implemented in src/pipeline/frontend/vertex_fetch.cpp.
+/// bound buffer read as zero).
 void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint32_t instanceIndex, vec4* out);
 
 /// Shades `count` vertices: for each, writes the clip position (4 floats), the varyings and,

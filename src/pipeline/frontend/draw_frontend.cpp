@@ -13,6 +13,7 @@
 #include "clipping.hpp"
 #include "primitive_assembly.hpp"
 #include "primitive_setup.hpp"
+#include "triangle_batch_setup.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 
 namespace softgpu::detail {
@@ -332,12 +333,17 @@ class PrimitiveProcessor {
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
         recordBytes_(primitiveRecordBytes(floats_)),
-        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports) {
+        writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports),
+        batches_(state_.multisample.rasterizationSamples == 1 && !state_.depthBias.enable) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
   }
 
-  const PipelineStatistics& statistics() const { return stats_; }
+  /// Sets up what is still batched; the chunk's counts are then complete.
+  const PipelineStatistics& finish() {
+    flushBatch();
+    return stats_;
+  }
 
   /// A triangle whose vertices were prepared (prepareVertices, viewport 0): the common case of
   /// a triangle inside the guard band takes the precomputed outcodes and window positions.
@@ -353,6 +359,12 @@ class PrimitiveProcessor {
       }
       return triangle(id, a, b, c);
     }
+    if (batches_) {
+      batched_[batch_.count] = {id, {a, b, c}};
+      batch_.add({pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW});
+      if (batch_.count == kTriangleBatch) flushBatch();
+      return;
+    }
     const vec4 p[3] = {position(a), position(b), position(c)};
     const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     RasterPrimitive* prim = beginPrimitive();
@@ -363,6 +375,7 @@ class PrimitiveProcessor {
   }
 
   void triangle(std::uint32_t id, const float* a, const float* b, const float* c) {
+    flushBatch();  // primitives are binned in their order
     const vec4 p[3] = {position(a), position(b), position(c)};
     if (!finite(p[0]) || !finite(p[1]) || !finite(p[2])) {
       ++stats_.primitivesInvalid;
@@ -413,6 +426,7 @@ class PrimitiveProcessor {
   }
 
   void line(std::uint32_t id, const float* a, const float* b) {
+    flushBatch();
     const vec4 pa = position(a), pb = position(b);
     if (!finite(pa) || !finite(pb)) {
       ++stats_.primitivesInvalid;
@@ -423,6 +437,7 @@ class PrimitiveProcessor {
   }
 
   void point(std::uint32_t id, const float* a) {
+    flushBatch();
     const vec4 p = position(a);
     if (!finite(p)) {
       ++stats_.primitivesInvalid;
@@ -433,6 +448,28 @@ class PrimitiveProcessor {
 
  private:
   static vec4 position(const float* v) { return {v[0], v[1], v[2], v[3]}; }
+
+  /// Sets up and bins the batched triangles, in their order.
+  void flushBatch() {
+    if (batch_.count == 0) return;
+    const ViewportTransform& vp = viewports_.transform[0];
+    TriangleBatchSetup setup;
+    setupTriangleBatch(batch_, vp, state_.cullMode, state_.frontFace, setup);
+    for (int t = 0; t < batch_.count; ++t) {
+      if (!setup.kept[t]) {
+        ++stats_.primitivesCulled;
+        continue;
+      }
+      RasterPrimitive* prim = beginPrimitive();
+      writeBatchTriangle(setup, t, vp, draw_, batched_[t].id, *prim);
+      const float* const* v = batched_[t].vertices;
+      writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
+      prim->attributes = attributes_;
+      ++stats_.primitivesRasterized;
+      bins_.insert(chunk_, prim);
+    }
+    batch_.count = 0;
+  }
 
   /// The viewport the provoking vertex selects (Vulkan leaves an index past the viewports
   /// undefined; we use viewport 0).
@@ -562,6 +599,15 @@ class PrimitiveProcessor {
   std::uint32_t activePlanes_ = ~0u;  ///< clip planes in use (depth clamp drops near and far)
   FrameArena::Mark mark_{};
   float* attributes_ = nullptr;
+  // Prepared triangles of viewport 0 wait here to be set up kTriangleBatch at a time (single
+  // sample, no depth bias; the others take setupTriangle).
+  bool batches_;
+  TriangleBatch batch_;
+  struct Batched {
+    std::uint32_t id;
+    const float* vertices[3];  ///< shaded: clip position, then the varyings
+  };
+  Batched batched_[kTriangleBatch];
 };
 
 /// The runs the draw assembles: one, or those between restart indices.
@@ -652,7 +698,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
                         break;
                     }
                   });
-        chunkStats[chunk] = processor.statistics();
+        chunkStats[chunk] = processor.finish();
       });
       std::uint64_t binned = 0;
       for (int c = 0; c < chunks; ++c) {

@@ -156,8 +156,8 @@ void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, cons
   out.maxDepth = vp.maxDepth;
 }
 
-/// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2, with
-/// flat components taken from the provoking vertex and their differences zero.
+}  // namespace
+
 void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, const float* v2,
                      const float* flatSource, float* out) {
   const int n = draw.kernels->varyingFloats;
@@ -174,7 +174,6 @@ void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, 
   }
 }
 
-}  // namespace
 
 SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
                           const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
@@ -212,10 +211,12 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3],
   const double q0 = w[0].invW, q1 = w[1].invW, q2 = w[2].invW;
   out.perspB1 = {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1), 0.0f};
   out.perspB2 = {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2), 0.0f};
-  out.invW = {static_cast<float>(l1a * (q1 - q0) + l2a * (q2 - q0)), static_cast<float>(l1b * (q1 - q0) + l2b * (q2 - q0)),
-              static_cast<float>(q0)};
+  // The sums of two products as one fused multiply-add each, spelled out: left to the
+  // compiler's contraction, the batched setup (triangle_batch_setup.cpp) could round differently.
+  out.invW = {static_cast<float>(std::fma(l1a, q1 - q0, l2a * (q2 - q0))),
+              static_cast<float>(std::fma(l1b, q1 - q0, l2b * (q2 - q0))), static_cast<float>(q0)};
   const double z0 = w[0].z, z1 = w[1].z, z2 = w[2].z;
-  const double dzdx = l1a * (z1 - z0) + l2a * (z2 - z0), dzdy = l1b * (z1 - z0) + l2b * (z2 - z0);
+  const double dzdx = std::fma(l1a, z1 - z0, l2a * (z2 - z0)), dzdy = std::fma(l1b, z1 - z0, l2b * (z2 - z0));
   double biasedZ0 = z0;
   if (const DepthBiasState& bias = draw.state->depthBias; bias.enable) {
     const double r = minimumResolvableDifference(draw, std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)}));

@@ -38,6 +38,12 @@ struct SetupVertex {
 
 enum class SetupResult { Rasterize, Culled };
 
+/// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2 (v1, v2
+/// may be null: zero differences), with flat components taken from the provoking vertex
+/// (`flatSource`) and their differences zero.
+void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, const float* v2,
+                     const float* flatSource, float* out);
+
 /// A vertex in window space: position snapped to 1/256 pixel, depth and 1/w.
 struct WindowVertex {
   std::int64_t x, y;  ///< snapped, 1/256 pixel

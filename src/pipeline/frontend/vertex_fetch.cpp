@@ -41,24 +41,36 @@ vec4 decodeAttribute(VertexFormat format, const std::byte* p) {
 
 }  // namespace
 
-void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint32_t instanceIndex, vec4* out) {
-  const VertexLayout& layout = *fetch.layout;
+VertexFetch makeVertexFetch(const VertexLayout& layout, const std::array<VertexStream, kMaxVertexBindings>& streams) {
+  VertexFetch fetch;
   for (const VertexAttribute& a : layout.attributes) {
+    if (fetch.attributeCount == kMaxVertexAttributes) break;  // validation allows no more
+    AttributeFetch& f = fetch.attributes[fetch.attributeCount++];
+    f.location = a.location;
+    f.format = a.format;
     const VertexBinding* binding = nullptr;
     for (const VertexBinding& b : layout.bindings)
       if (b.binding == a.binding) binding = &b;
-    out[a.location] = {0.0f, 0.0f, 0.0f, 1.0f};
-    if (binding == nullptr) continue;
-    const VertexStream& stream = fetch.streams[a.binding];
-    const std::uint64_t element = binding->rate == InputRate::Vertex ? vertexIndex : instanceIndex;
-    const std::uint64_t offset = element * binding->stride + a.offset;
-    const std::uint32_t size = vertexFormatSize(a.format);
-    // Robust buffer access: an attribute that does not lie wholly inside the buffer reads as 0.
-    if (stream.data == nullptr || offset + size > stream.size) {
-      out[a.location] = {0.0f, 0.0f, 0.0f, 0.0f};
-      continue;
-    }
-    out[a.location] = decodeAttribute(a.format, stream.data + offset);
+    if (binding == nullptr || a.binding >= streams.size()) continue;
+    f.bound = true;
+    f.perInstance = binding->rate == InputRate::Instance;
+    f.stride = binding->stride;
+    const VertexStream& stream = streams[a.binding];
+    const std::uint64_t reach = std::uint64_t{a.offset} + vertexFormatSize(a.format);
+    if (stream.data == nullptr || reach > stream.size) continue;  // no element lies inside
+    f.data = stream.data + a.offset;
+    // Element e lies inside when e * stride + reach <= size.
+    f.elements = f.stride == 0 ? UINT64_MAX : (stream.size - reach) / f.stride + 1;
+  }
+  return fetch;
+}
+
+void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint32_t instanceIndex, vec4* out) {
+  for (int i = 0; i < fetch.attributeCount; ++i) {
+    const AttributeFetch& a = fetch.attributes[i];
+    const std::uint64_t element = a.perInstance ? instanceIndex : vertexIndex;
+    if (element < a.elements) out[a.location] = decodeAttribute(a.format, a.data + element * a.stride);
+    else out[a.location] = {0.0f, 0.0f, 0.0f, a.bound ? 0.0f : 1.0f};
   }
 }
 

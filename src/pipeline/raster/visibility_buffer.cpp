@@ -95,7 +95,6 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
   constexpr int kBlock = 8, kRows = kRowsPerVector;
   static const LaneInts kColumn([](int lane) { return lane % kBlock; });
   static const LaneInts kRow([](int lane) { return lane / kBlock; });
-  static const LaneInts kBit([](int lane) { return 1 << lane; });
   const DepthState& test = prim.draw->state->depth;
   // The same arithmetic as LaneGeometry, so each pixel gets the depth the kernel would give it.
   const Lanes px = stdx::static_simd_cast<Lanes>(LaneInts(x) + kColumn) + 0.5f;
@@ -104,7 +103,7 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
     const std::int32_t row = y + v * kRows;
     const int bits = static_cast<int>((mask >> (v * kLaneCount)) & ((std::uint64_t{1} << kLaneCount) - 1));
     if (bits == 0) continue;
-    LaneMask pass = stdx::static_simd_cast<Lanes>(LaneInts(bits) & kBit) != 0.0f;
+    LaneMask pass = laneMaskFromBits(static_cast<std::uint64_t>(bits));
     if (test.testEnable) {
       const Lanes py = stdx::static_simd_cast<Lanes>(LaneInts(row) + kRow) + 0.5f;
       const Lanes dy = py - prim.refY;
@@ -123,7 +122,7 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
     auto* owners0 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row));
     auto* owners1 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row + kRows - 1));
     LaneInts ids = loadRows(owners0, owners1);
-    stdx::where((LaneInts(static_cast<std::int32_t>(laneBits(pass))) & kBit) != 0, ids) = static_cast<std::int32_t>(owner);
+    stdx::where(LaneInts::mask_type::__from_bitset(pass.__to_bitset()), ids) = static_cast<std::int32_t>(owner);
     storeRows(ids, owners0, owners1);
   }
 }

@@ -1,0 +1,117 @@
+// Batched triangle setup (see triangle_batch_setup.hpp).
+#include "triangle_batch_setup.hpp"
+
+#include "softgpu/math/lanes.hpp"
+
+namespace softgpu::detail {
+
+namespace {
+
+using Doubles = stdx::fixed_size_simd<double, kTriangleBatch>;
+using DoubleMask = Doubles::mask_type;
+
+Doubles load(const double* values) { return Doubles(values, stdx::element_aligned); }
+
+void store(const Doubles& v, float* out) {
+  stdx::static_simd_cast<stdx::fixed_size_simd<float, kTriangleBatch>>(v).copy_to(out, stdx::element_aligned);
+}
+
+void store(const Doubles& v, std::int32_t* out) {
+  stdx::static_simd_cast<stdx::fixed_size_simd<std::int32_t, kTriangleBatch>>(v).copy_to(out, stdx::element_aligned);
+}
+
+void store(const Doubles& v, std::int64_t* out) {
+  stdx::static_simd_cast<stdx::fixed_size_simd<std::int64_t, kTriangleBatch>>(v).copy_to(out, stdx::element_aligned);
+}
+
+void store(const DoubleMask& m, bool* out) { m.copy_to(out, stdx::element_aligned); }
+
+}  // namespace
+
+void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
+                        TriangleBatchSetup& out) {
+  const Doubles x[3] = {load(batch.x[0]), load(batch.x[1]), load(batch.x[2])};
+  const Doubles y[3] = {load(batch.y[0]), load(batch.y[1]), load(batch.y[2])};
+  const Doubles area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  // In the y-down window a positive area is clockwise as seen on screen.
+  const DoubleMask counterClockwise = area < 0.0;
+  const DoubleMask front = frontFace == FrontFace::CounterClockwise ? counterClockwise : !counterClockwise;
+  DoubleMask kept = area != 0.0;
+  if (cull == CullMode::Back) kept = kept && front;
+  if (cull == CullMode::Front) kept = kept && !front;
+
+  Doubles orient(1.0);
+  stdx::where(area < 0.0, orient) = -1.0;
+  Doubles edgeA[3], edgeB[3], edgeC[3];
+  for (int i = 0; i < 3; ++i) {
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    edgeA[i] = (y[a] - y[b]) * orient;
+    edgeB[i] = (x[b] - x[a]) * orient;
+    edgeC[i] = (x[a] * y[b] - y[a] * x[b]) * orient;
+    // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top edge is
+    // horizontal with the interior below (A == 0, B > 0). Others exclude samples on them.
+    const DoubleMask topLeft = edgeA[i] > 0.0 || (edgeA[i] == 0.0 && edgeB[i] > 0.0);
+    stdx::where(!topLeft, edgeC[i]) -= 1.0;
+  }
+
+  // Pixels whose sample 256 i + 128 lies within the bounds, cut to the viewport's pixels.
+  const auto first = [](const Doubles& lo) { return stdx::ceil((lo - 128.0) / 256.0); };
+  const auto last = [](const Doubles& hi) { return stdx::floor((hi - 128.0) / 256.0); };
+  const Doubles minX = stdx::max(first(stdx::min(stdx::min(x[0], x[1]), x[2])), Doubles(vp.x0));
+  const Doubles maxX = stdx::min(last(stdx::max(stdx::max(x[0], x[1]), x[2])), Doubles(vp.x1 - 1));
+  const Doubles minY = stdx::max(first(stdx::min(stdx::min(y[0], y[1]), y[2])), Doubles(vp.y0));
+  const Doubles maxY = stdx::min(last(stdx::max(stdx::max(y[0], y[1]), y[2])), Doubles(vp.y1 - 1));
+  kept = kept && minX <= maxX && minY <= maxY;
+  // Bounds of at most 2x2 sample points: kept only if one of them is covered, as setupTriangle
+  // tests them.
+  const DoubleMask tiny = maxX - minX < 2.0 && maxY - minY < 2.0;
+  if (stdx::any_of(kept && tiny)) {
+    DoubleMask covered(false);
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const Doubles px = minX + dx, py = minY + dy;
+        const Doubles sx = px * 256.0 + 128.0, sy = py * 256.0 + 128.0;
+        DoubleMask inside = px <= maxX && py <= maxY;
+        for (int e = 0; e < 3; ++e) inside = inside && edgeA[e] * sx + edgeB[e] * sy + edgeC[e] >= 0.0;
+        covered = covered || inside;
+      }
+    kept = kept && (!tiny || covered);
+  }
+  store(kept, out.kept);
+  store(front, out.frontFacing);
+  for (int i = 0; i < 3; ++i) {
+    store(edgeA[i], out.edgeA[i]);
+    store(edgeB[i], out.edgeB[i]);
+    store(edgeC[i], out.edgeC[i]);
+  }
+  store(minX, out.minX);
+  store(maxX, out.maxX);
+  store(minY, out.minY);
+  store(maxY, out.maxY);
+
+  // Screen-linear barycentrics lambda_i = E_i(p) / area, planes in pixels relative to vertex 0.
+  const Doubles inv = 256.0 / area;
+  const Doubles l1a = (y[2] - y[0]) * inv, l1b = (x[0] - x[2]) * inv;
+  const Doubles l2a = (y[0] - y[1]) * inv, l2b = (x[1] - x[0]) * inv;
+  store(x[0] / 256.0, out.refX);
+  store(y[0] / 256.0, out.refY);
+  store(l1a, out.linear[0]);
+  store(l1b, out.linear[1]);
+  store(l2a, out.linear[2]);
+  store(l2b, out.linear[3]);
+  const Doubles q0 = load(batch.invW[0]), q1 = load(batch.invW[1]), q2 = load(batch.invW[2]);
+  store(l1a * q1, out.persp[0]);
+  store(l1b * q1, out.persp[1]);
+  store(l2a * q2, out.persp[2]);
+  store(l2b * q2, out.persp[3]);
+  // Fused as setupTriangle fuses them.
+  store(stdx::fma(l1a, q1 - q0, l2a * (q2 - q0)), out.invW[0]);
+  store(stdx::fma(l1b, q1 - q0, l2b * (q2 - q0)), out.invW[1]);
+  store(q0, out.invW[2]);
+  const Doubles z0 = load(batch.z[0]), z1 = load(batch.z[1]), z2 = load(batch.z[2]);
+  store(stdx::fma(l1a, z1 - z0, l2a * (z2 - z0)), out.depth[0]);
+  store(stdx::fma(l1b, z1 - z0, l2b * (z2 - z0)), out.depth[1]);
+  store(z0, out.depth[2]);
+}
+
+}  // namespace softgpu::detail

@@ -1,0 +1,87 @@
+// Setup of several triangles at once, one per SIMD lane: the common case of a mesh draw
+// (triangles inside the guard band, filled, one sample per pixel, no depth bias) takes the
+// same steps as setupTriangle, area and culling, edge functions with the fill rule, pixel
+// bounds, the coverage test of tiny bounds and the interpolation planes, for a batch of
+// triangles in the time setup would take for about two. The arithmetic is setupTriangle's,
+// in doubles: window positions are below 2^23 (1/256 pixel), so its integer products (below
+// 2^49) are exact in a double's 53 bits, and its plane math was done in double already; each
+// lane's record is bit for bit the one setupTriangle writes.
+#pragma once
+
+#include <cstdint>
+
+#include "primitive_setup.hpp"
+
+namespace softgpu::detail {
+
+inline constexpr int kTriangleBatch = 8;
+
+/// The window vertices of up to kTriangleBatch triangles, triangle t in lane t.
+// Lanes past `count` keep an earlier batch's triangles (zero at first), so that every lane
+// computes with finite values.
+struct TriangleBatch {
+  int count = 0;
+  double x[3][kTriangleBatch]{}, y[3][kTriangleBatch]{};  ///< snapped, 1/256 pixel
+  double z[3][kTriangleBatch]{}, invW[3][kTriangleBatch]{};
+
+  void add(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
+    const WindowVertex* v[3] = {&a, &b, &c};
+    for (int i = 0; i < 3; ++i) {
+      x[i][count] = static_cast<double>(v[i]->x);
+      y[i][count] = static_cast<double>(v[i]->y);
+      z[i][count] = v[i]->z;
+      invW[i][count] = v[i]->invW;
+    }
+    ++count;
+  }
+};
+
+/// What setup found for each triangle of a batch.
+struct TriangleBatchSetup {
+  bool kept[kTriangleBatch];  ///< else culled (zero area, facing, or no sample covered)
+  bool frontFacing[kTriangleBatch];
+  std::int32_t edgeA[3][kTriangleBatch], edgeB[3][kTriangleBatch];
+  std::int64_t edgeC[3][kTriangleBatch];
+  std::int32_t minX[kTriangleBatch], maxX[kTriangleBatch], minY[kTriangleBatch], maxY[kTriangleBatch];
+  float refX[kTriangleBatch], refY[kTriangleBatch];
+  float linear[4][kTriangleBatch];  ///< linearB1.a, .b, linearB2.a, .b
+  float persp[4][kTriangleBatch];   ///< perspB1.a, .b, perspB2.a, .b
+  float invW[3][kTriangleBatch];    ///< the 1/w plane's a, b, c
+  float depth[3][kTriangleBatch];   ///< the depth plane's a, b, c
+};
+
+/// Sets up the batch's triangles for viewport `vp` (of a single-sample target, without depth
+/// bias: setupTriangle covers the rest).
+void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
+                        TriangleBatchSetup& out);
+
+/// Writes triangle `lane` of a kept setup into `out`, as setupTriangle would (its attributes
+/// are the caller's). Inline, so that the record's default values are not stored first.
+inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp, const DrawContext& draw,
+                        std::uint32_t primitiveId, RasterPrimitive& out) {
+  out.kind = PrimitiveKind::Triangle;
+  out.frontFacing = setup.frontFacing[lane];
+  out.primitiveId = primitiveId;
+  out.draw = &draw;
+  for (int i = 0; i < 3; ++i) {
+    out.edgeA[i] = setup.edgeA[i][lane];
+    out.edgeB[i] = setup.edgeB[i][lane];
+    out.edgeC[i] = setup.edgeC[i][lane];
+  }
+  out.minX = setup.minX[lane];
+  out.maxX = setup.maxX[lane];
+  out.minY = setup.minY[lane];
+  out.maxY = setup.maxY[lane];
+  out.refX = setup.refX[lane];
+  out.refY = setup.refY[lane];
+  out.linearB1 = {setup.linear[0][lane], setup.linear[1][lane], 0.0f};
+  out.linearB2 = {setup.linear[2][lane], setup.linear[3][lane], 0.0f};
+  out.perspB1 = {setup.persp[0][lane], setup.persp[1][lane], 0.0f};
+  out.perspB2 = {setup.persp[2][lane], setup.persp[3][lane], 0.0f};
+  out.invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]};
+  out.depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]};
+  out.minDepth = vp.minDepth;
+  out.maxDepth = vp.maxDepth;
+}
+
+}  // namespace softgpu::detail

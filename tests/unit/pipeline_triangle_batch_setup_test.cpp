@@ -1,0 +1,138 @@
+// Batched triangle setup (src/pipeline/frontend/triangle_batch_setup.hpp) against
+// setupTriangle, its one-triangle original: for random triangles (large, a few pixels, under
+// 2x2 sample points, zero-area, with horizontal and vertical edges, partly outside a scissored
+// viewport) and every cull mode and front face, each lane keeps or culls as setupTriangle does
+// and writes the same record, field for field and bit for bit.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <random>
+
+#include "pipeline/frontend/primitive_setup.hpp"
+#include "pipeline/frontend/triangle_batch_setup.hpp"
+
+namespace softgpu::detail {
+namespace {
+
+ViewportTransform scissoredViewport() {
+  ViewportTransform vp{};
+  vp.minDepth = 0.25f;
+  vp.maxDepth = 0.75f;
+  vp.x0 = 7;
+  vp.y0 = 3;
+  vp.x1 = 190;
+  vp.y1 = 141;
+  return vp;
+}
+
+/// Random window vertices in 1/256 pixel around the viewport, of triangles of every size.
+class TriangleSource {
+ public:
+  explicit TriangleSource(unsigned seed) : rng_(seed) {}
+
+  void next(WindowVertex (&w)[3]) {
+    const int kind = static_cast<int>(rng_() % 6);
+    const std::int64_t span = kind == 0 ? 256 * 120 : kind == 1 ? 256 * 6 : 400;  // large, small, sub-pixel
+    const std::int64_t x = coordinate(-256 * 20, 256 * 210), y = coordinate(-256 * 20, 256 * 160);
+    for (WindowVertex& v : w) {
+      v.x = x + coordinate(-span, span);
+      v.y = y + coordinate(-span, span);
+      v.z = std::uniform_real_distribution<float>(0.0f, 1.0f)(rng_);
+      v.invW = std::uniform_real_distribution<float>(0.05f, 4.0f)(rng_);
+    }
+    if (kind == 3) w[2] = w[1];                                      // zero area
+    if (kind == 4) w[1].y = w[0].y, w[2].x = w[0].x;                 // a horizontal and a vertical edge
+    if (kind == 5) w[1] = {w[0].x + 256, w[0].y, w[1].z, w[1].invW};  // a 1-pixel edge on a row of samples
+  }
+
+ private:
+  std::int64_t coordinate(std::int64_t lo, std::int64_t hi) {
+    return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng_);
+  }
+  std::mt19937 rng_;
+};
+
+void expectSameBits(float a, float b, const char* field) {
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(a), std::bit_cast<std::uint32_t>(b)) << field << ": " << a << " vs " << b;
+}
+
+void expectSamePlane(const ScreenPlane& a, const ScreenPlane& b, const char* field) {
+  expectSameBits(a.a, b.a, field);
+  expectSameBits(a.b, b.b, field);
+  expectSameBits(a.c, b.c, field);
+}
+
+void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& single) {
+  EXPECT_EQ(batched.kind, single.kind);
+  EXPECT_EQ(batched.frontFacing, single.frontFacing);
+  EXPECT_EQ(batched.primitiveId, single.primitiveId);
+  EXPECT_EQ(batched.draw, single.draw);
+  for (int e = 0; e < 3; ++e) {
+    EXPECT_EQ(batched.edgeA[e], single.edgeA[e]) << "edge " << e;
+    EXPECT_EQ(batched.edgeB[e], single.edgeB[e]) << "edge " << e;
+    EXPECT_EQ(batched.edgeC[e], single.edgeC[e]) << "edge " << e;
+  }
+  EXPECT_EQ(batched.minX, single.minX);
+  EXPECT_EQ(batched.maxX, single.maxX);
+  EXPECT_EQ(batched.minY, single.minY);
+  EXPECT_EQ(batched.maxY, single.maxY);
+  expectSameBits(batched.refX, single.refX, "refX");
+  expectSameBits(batched.refY, single.refY, "refY");
+  expectSamePlane(batched.linearB1, single.linearB1, "linearB1");
+  expectSamePlane(batched.linearB2, single.linearB2, "linearB2");
+  expectSamePlane(batched.perspB1, single.perspB1, "perspB1");
+  expectSamePlane(batched.perspB2, single.perspB2, "perspB2");
+  expectSamePlane(batched.invW, single.invW, "invW");
+  expectSamePlane(batched.depth, single.depth, "depth");
+  expectSameBits(batched.minDepth, single.minDepth, "minDepth");
+  expectSameBits(batched.maxDepth, single.maxDepth, "maxDepth");
+}
+
+TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
+  PipelineState state;
+  PipelineKernels kernels;
+  DrawContext draw;
+  draw.state = &state;
+  draw.kernels = &kernels;
+  const ViewportTransform vp = scissoredViewport();
+  TriangleSource source(7);
+  int kept = 0, culled = 0;
+  for (const CullMode cull : {CullMode::None, CullMode::Back, CullMode::Front})
+    for (const FrontFace frontFace : {FrontFace::CounterClockwise, FrontFace::Clockwise})
+      for (int round = 0; round < 400; ++round) {
+        // Full batches, and a short one now and then (lanes past the count keep old triangles).
+        const int count = round % 9 == 8 ? 1 + round % kTriangleBatch : kTriangleBatch;
+        TriangleBatch batch;
+        WindowVertex w[kTriangleBatch][3];
+        for (int t = 0; t < count; ++t) {
+          source.next(w[t]);
+          batch.add(w[t][0], w[t][1], w[t][2]);
+        }
+        TriangleBatchSetup setup;
+        setupTriangleBatch(batch, vp, cull, frontFace, setup);
+        for (int t = 0; t < count; ++t) {
+          const SetupVertex v[3] = {{{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
+                                    {{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
+                                    {{0.0f, 0.0f, 0.0f, 1.0f}, nullptr}};
+          RasterPrimitive single;
+          const std::uint32_t id = static_cast<std::uint32_t>(round * kTriangleBatch + t);
+          const SetupResult result = setupTriangle(v, w[t], nullptr, draw, vp, cull, frontFace, id, nullptr, single);
+          ASSERT_EQ(setup.kept[t], result == SetupResult::Rasterize) << "round " << round << " lane " << t;
+          if (!setup.kept[t]) {
+            ++culled;
+            continue;
+          }
+          ++kept;
+          RasterPrimitive batched;
+          writeBatchTriangle(setup, t, vp, draw, id, batched);
+          SCOPED_TRACE(testing::Message() << "round " << round << " lane " << t);
+          expectSameRecord(batched, single);
+        }
+      }
+  // Both outcomes were exercised in numbers.
+  EXPECT_GT(kept, 4000);
+  EXPECT_GT(culled, 4000);
+}
+
+}  // namespace
+}  // namespace softgpu::detail
