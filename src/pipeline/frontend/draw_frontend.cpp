@@ -462,8 +462,10 @@ class PrimitiveProcessor {
       }
       RasterPrimitive* prim = beginPrimitive();
       writeBatchTriangle(setup, t, vp, draw_, batched_[t].id, *prim);
-      const float* const* v = batched_[t].vertices;
-      writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
+      if (floats_ > 0) {
+        const float* const* v = batched_[t].vertices;
+        writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
+      }
       prim->attributes = attributes_;
       ++stats_.primitivesRasterized;
       bins_.insert(chunk_, prim);
