@@ -13,6 +13,7 @@
 
 #include "pipeline/frontend/clipping.hpp"
 #include "pipeline/frontend/primitive_setup.hpp"
+#include "pipeline/frontend/triangle_batch_setup.hpp"
 #include "pipeline/raster/quad_emitter.hpp"
 #include "pipeline/raster/rasterizers.hpp"
 #include "pipeline/raster/tile_bins.hpp"
@@ -238,6 +239,74 @@ void BM_KernelSetupTriangle(benchmark::State& state) {
   state.SetLabel("triangles");
 }
 BENCHMARK(BM_KernelSetupTriangle);
+
+/// A triangle's window vertices, as the frontend prepares them per vertex.
+struct WindowTriangle {
+  WindowVertex v[3];
+};
+
+std::vector<WindowTriangle> windowVertices(const std::vector<ClipTriangle>& tris, const ViewportTransform& vp) {
+  std::vector<WindowTriangle> w(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) w[i].v[k] = toWindow(tris[i].position(k), vp);
+  return w;
+}
+
+/// setupTriangle from prepared window vertices: the one-at-a-time path the batch replaces.
+void BM_KernelSetupTrianglePrepared(benchmark::State& state) {
+  constexpr std::size_t kCount = 4096;
+  const DrawSetup d(nullptr);
+  const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
+  const std::vector<WindowTriangle> windows = windowVertices(tris, d.viewport);
+  float attributes[3 * kVaryings];
+  RasterPrimitive prim;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kCount; ++i) {
+      const ClipTriangle& t = tris[i];
+      const SetupVertex v[3] = {{t.position(0), t.v[0] + 4}, {t.position(1), t.v[1] + 4}, {t.position(2), t.v[2] + 4}};
+      benchmark::DoNotOptimize(setupTriangle(v, windows[i].v, t.v[0] + 4, d.draw, d.viewport, CullMode::None,
+                                             FrontFace::CounterClockwise, static_cast<std::uint32_t>(i), attributes,
+                                             prim));
+      benchmark::DoNotOptimize(prim);
+      benchmark::DoNotOptimize(attributes);
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kCount));
+  state.SetLabel("triangles");
+}
+BENCHMARK(BM_KernelSetupTrianglePrepared);
+
+/// The batched setup of the same triangles, kTriangleBatch at a time, with each kept record
+/// and its attributes written as the frontend writes them.
+void BM_KernelSetupTriangleBatch(benchmark::State& state) {
+  constexpr std::size_t kCount = 4096;
+  static_assert(kCount % kTriangleBatch == 0);
+  const DrawSetup d(nullptr);
+  const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
+  const std::vector<WindowTriangle> windows = windowVertices(tris, d.viewport);
+  float attributes[3 * kVaryings];
+  RasterPrimitive prim;
+  TriangleBatch batch;
+  TriangleBatchSetup setup;
+  for (auto _ : state) {
+    for (std::size_t first = 0; first < kCount; first += kTriangleBatch) {
+      batch.count = 0;
+      for (int t = 0; t < kTriangleBatch; ++t) batch.add(windows[first + t].v[0], windows[first + t].v[1], windows[first + t].v[2]);
+      setupTriangleBatch(batch, d.viewport, CullMode::None, FrontFace::CounterClockwise, setup);
+      for (int t = 0; t < kTriangleBatch; ++t) {
+        if (!setup.kept[t]) continue;
+        const ClipTriangle& tri = tris[first + t];
+        writeBatchTriangle(setup, t, d.viewport, d.draw, static_cast<std::uint32_t>(first + t), prim);
+        writeAttributes(d.draw, tri.v[0] + 4, tri.v[1] + 4, tri.v[2] + 4, tri.v[0] + 4, attributes);
+        benchmark::DoNotOptimize(prim);
+        benchmark::DoNotOptimize(attributes);
+      }
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kCount));
+  state.SetLabel("triangles");
+}
+BENCHMARK(BM_KernelSetupTriangleBatch);
 
 // --- binning ---------------------------------------------------------------------------
 

@@ -51,8 +51,9 @@ template <bool kExplicitLod>
         for (int x = tx; x < tx + kTile; x += 2 * quadsPerBatch) {
           const Lanes px = offX + float(x) + 0.5f, py = offY + float(y) + 0.5f;
           const vec2T<Lanes> uv = rotated ? vec2T<Lanes>{py * k, px * k} : vec2T<Lanes>{px * k, py * k};
-          if constexpr (kExplicitLod) sum += textureLod(s, uv, Lanes(lod)).x;
-          else sum += texture(s, uv).x;
+          // All four channels: with one, the compiler drops the others' unpacking and filtering.
+          const vec4T<Lanes> texel = kExplicitLod ? textureLod(s, uv, Lanes(lod)) : texture(s, uv);
+          sum += texel.x + texel.y + texel.z + texel.w;
         }
   return stdx::reduce(sum);
 }
