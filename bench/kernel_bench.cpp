@@ -218,28 +218,6 @@ BENCHMARK(BM_KernelClipNear);
 
 // --- triangle setup --------------------------------------------------------------------
 
-void BM_KernelSetupTriangle(benchmark::State& state) {
-  constexpr std::size_t kCount = 4096;
-  const DrawSetup d(nullptr);
-  const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
-  float attributes[3 * kVaryings];
-  RasterPrimitive prim;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kCount; ++i) {
-      const ClipTriangle& t = tris[i];
-      const SetupVertex v[3] = {{t.position(0), t.v[0] + 4}, {t.position(1), t.v[1] + 4}, {t.position(2), t.v[2] + 4}};
-      benchmark::DoNotOptimize(setupTriangle(v, t.v[0] + 4, d.draw, d.viewport, CullMode::None,
-                                             FrontFace::CounterClockwise, static_cast<std::uint32_t>(i), attributes,
-                                             prim));
-      benchmark::DoNotOptimize(prim);
-      benchmark::DoNotOptimize(attributes);
-    }
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kCount));
-  state.SetLabel("triangles");
-}
-BENCHMARK(BM_KernelSetupTriangle);
-
 /// A triangle's window vertices, as the frontend prepares them per vertex.
 struct WindowTriangle {
   WindowVertex v[3];
@@ -252,9 +230,11 @@ std::vector<WindowTriangle> windowVertices(const std::vector<ClipTriangle>& tris
   return w;
 }
 
-/// setupTriangle from prepared window vertices: the one-at-a-time path the batch replaces.
-void BM_KernelSetupTrianglePrepared(benchmark::State& state) {
+/// setupTriangle one triangle at a time, from clip positions (prepared:0) or from the window
+/// vertices the frontend prepares per vertex (prepared:1, the path the batch replaces).
+void BM_KernelSetupTriangle(benchmark::State& state) {
   constexpr std::size_t kCount = 4096;
+  const bool prepared = state.range(0) != 0;
   const DrawSetup d(nullptr);
   const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
   const std::vector<WindowTriangle> windows = windowVertices(tris, d.viewport);
@@ -264,9 +244,12 @@ void BM_KernelSetupTrianglePrepared(benchmark::State& state) {
     for (std::size_t i = 0; i < kCount; ++i) {
       const ClipTriangle& t = tris[i];
       const SetupVertex v[3] = {{t.position(0), t.v[0] + 4}, {t.position(1), t.v[1] + 4}, {t.position(2), t.v[2] + 4}};
-      benchmark::DoNotOptimize(setupTriangle(v, windows[i].v, t.v[0] + 4, d.draw, d.viewport, CullMode::None,
-                                             FrontFace::CounterClockwise, static_cast<std::uint32_t>(i), attributes,
-                                             prim));
+      const auto id = static_cast<std::uint32_t>(i);
+      benchmark::DoNotOptimize(
+          prepared ? setupTriangle(v, windows[i].v, t.v[0] + 4, d.draw, d.viewport, CullMode::None,
+                                   FrontFace::CounterClockwise, id, attributes, prim)
+                   : setupTriangle(v, t.v[0] + 4, d.draw, d.viewport, CullMode::None, FrontFace::CounterClockwise,
+                                   id, attributes, prim));
       benchmark::DoNotOptimize(prim);
       benchmark::DoNotOptimize(attributes);
     }
@@ -274,7 +257,7 @@ void BM_KernelSetupTrianglePrepared(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kCount));
   state.SetLabel("triangles");
 }
-BENCHMARK(BM_KernelSetupTrianglePrepared);
+BENCHMARK(BM_KernelSetupTriangle)->ArgName("prepared")->Arg(0)->Arg(1);
 
 /// The batched setup of the same triangles, kTriangleBatch at a time, with each kept record
 /// and its attributes written as the frontend writes them.

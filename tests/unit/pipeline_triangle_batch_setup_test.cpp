@@ -1,7 +1,7 @@
 // Batched triangle setup (src/pipeline/frontend/triangle_batch_setup.hpp) against
 // setupTriangle, its one-triangle original: for random triangles (large, a few pixels, under
 // 2x2 sample points, zero-area, with horizontal and vertical edges, partly outside a scissored
-// viewport) and every cull mode and front face, each lane keeps or culls as setupTriangle does
+// viewport, with vertices anywhere within the batch's reach) and every cull mode and front face, each lane keeps or culls as setupTriangle does
 // and writes the same record, field for field and bit for bit.
 #include <gtest/gtest.h>
 
@@ -31,7 +31,7 @@ class TriangleSource {
   explicit TriangleSource(unsigned seed) : rng_(seed) {}
 
   void next(WindowVertex (&w)[3]) {
-    const int kind = static_cast<int>(rng_() % 6);
+    const int kind = static_cast<int>(rng_() % 7);
     const std::int64_t span = kind == 0 ? 256 * 120 : kind == 1 ? 256 * 6 : 400;  // large, small, sub-pixel
     const std::int64_t x = coordinate(-256 * 20, 256 * 210), y = coordinate(-256 * 20, 256 * 160);
     for (WindowVertex& v : w) {
@@ -43,6 +43,11 @@ class TriangleSource {
     if (kind == 3) w[2] = w[1];                                      // zero area
     if (kind == 4) w[1].y = w[0].y, w[2].x = w[0].x;                 // a horizontal and a vertical edge
     if (kind == 5) w[1] = {w[0].x + 256, w[0].y, w[1].z, w[1].invW};  // a 1-pixel edge on a row of samples
+    if (kind == 6)  // anywhere the batch takes: its products are largest there
+      for (WindowVertex& v : w) {
+        v.x = coordinate(1 - kBatchSetupReach, kBatchSetupReach - 1);
+        v.y = coordinate(1 - kBatchSetupReach, kBatchSetupReach - 1);
+      }
   }
 
  private:

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <optional>
@@ -268,7 +269,7 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
 /// the outcode against viewport 0's planes and the snapped window position.
 struct VertexPrep {
   static constexpr std::uint32_t kNotFinite = 1u << 31;  ///< a position component is not finite
-  static constexpr std::uint32_t kNoWindow = 1u << 30;   ///< the window position needs 64 bits
+  static constexpr std::uint32_t kNoWindow = 1u << 30;   ///< the window position is beyond kBatchSetupReach
   std::uint32_t code = 0;  ///< outcode, with the flags above
   std::int32_t x = 0, y = 0;
   float z = 0.0f, invW = 0.0f;
@@ -290,7 +291,7 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
     prep.code = outcode(planes, p);
     if (prep.code != 0) continue;  // clipped or culled: the window position is not used
     const WindowVertex w = toWindow(p, vp);
-    if (w.x != static_cast<std::int32_t>(w.x) || w.y != static_cast<std::int32_t>(w.y)) {
+    if (std::abs(w.x) >= kBatchSetupReach || std::abs(w.y) >= kBatchSetupReach) {
       prep.code = VertexPrep::kNoWindow;
       continue;
     }
@@ -334,7 +335,7 @@ class PrimitiveProcessor {
         chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
         recordBytes_(primitiveRecordBytes(floats_)),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports),
-        batches_(state_.multisample.rasterizationSamples == 1 && !state_.depthBias.enable) {
+        setsUpInBatches_(state_.multisample.rasterizationSamples == 1 && !state_.depthBias.enable) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
     if (state_.depthClampEnable) activePlanes_ &= ~kDepthClipPlanes;
   }
@@ -359,7 +360,7 @@ class PrimitiveProcessor {
       }
       return triangle(id, a, b, c);
     }
-    if (batches_) {
+    if (setsUpInBatches_) {
       batched_[batch_.count] = {id, {a, b, c}};
       batch_.add({pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW});
       if (batch_.count == kTriangleBatch) flushBatch();
@@ -603,7 +604,7 @@ class PrimitiveProcessor {
   float* attributes_ = nullptr;
   // Prepared triangles of viewport 0 wait here to be set up kTriangleBatch at a time (single
   // sample, no depth bias; the others take setupTriangle).
-  bool batches_;
+  bool setsUpInBatches_;
   TriangleBatch batch_;
   struct Batched {
     std::uint32_t id;

@@ -174,7 +174,6 @@ void writeAttributes(const DrawContext& draw, const float* v0, const float* v1, 
   }
 }
 
-
 SetupResult setupTriangle(const SetupVertex (&v)[3], const float* flatSource, const DrawContext& draw,
                           const ViewportTransform& vp, CullMode cull, FrontFace frontFace, std::uint32_t primitiveId,
                           float* attributeStorage, RasterPrimitive& out) {

@@ -1,11 +1,11 @@
 // Setup of several triangles at once, one per SIMD lane: the common case of a mesh draw
 // (triangles inside the guard band, filled, one sample per pixel, no depth bias) takes the
 // same steps as setupTriangle, area and culling, edge functions with the fill rule, pixel
-// bounds, the coverage test of tiny bounds and the interpolation planes, for a batch of
-// triangles in the time setup would take for about two. The arithmetic is setupTriangle's,
-// in doubles: window positions are below 2^23 (1/256 pixel), so its integer products (below
-// 2^49) are exact in a double's 53 bits, and its plane math was done in double already; each
-// lane's record is bit for bit the one setupTriangle writes.
+// bounds, the coverage test of tiny bounds and the interpolation planes, in about two thirds
+// of setupTriangle's time per triangle (kernel_bench). The arithmetic is setupTriangle's,
+// in doubles: window positions are below kBatchSetupReach, so its integer products are exact
+// in a double's 53 bits, and its plane math was done in double already; each lane's record is
+// bit for bit the one setupTriangle writes.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,12 @@
 namespace softgpu::detail {
 
 inline constexpr int kTriangleBatch = 8;
+
+/// Window coordinates the batch takes lie within +-2^25 in 1/256 pixel (131,072 pixels; the
+/// guard band reaches 8,192 pixels past the viewport): there every product of setup (below
+/// 2^53) is exact in a double. The frontend sends vertices beyond, in viewports of that size,
+/// to setupTriangle's 64-bit arithmetic.
+inline constexpr std::int64_t kBatchSetupReach = std::int64_t{1} << 25;
 
 /// The window vertices of up to kTriangleBatch triangles, triangle t in lane t.
 // Lanes past `count` keep an earlier batch's triangles (zero at first), so that every lane
@@ -56,7 +62,7 @@ void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp,
                         TriangleBatchSetup& out);
 
 /// Writes triangle `lane` of a kept setup into `out`, as setupTriangle would (its attributes
-/// are the caller's). Inline, so that the record's default values are not stored first.
+/// are the caller's). Inline: it runs once per binned triangle.
 inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp, const DrawContext& draw,
                         std::uint32_t primitiveId, RasterPrimitive& out) {
   out.kind = PrimitiveKind::Triangle;
