@@ -35,7 +35,6 @@ struct AttributeFetch {
   std::uint32_t location = 0;
   VertexFormat format = VertexFormat::Float3;
   bool perInstance = false;
-  bool bound = false;  ///< false when no binding describes the attribute's stream: it reads (0, 0, 0, 1)
 };
 
 /// Everything vertex fetch needs for one draw: its attributes in the layout's order.

@@ -90,6 +90,10 @@ inline LaneMask laneMaskFromBits(std::uint64_t bits) {
   return LaneMask::__from_bitset(std::bitset<kLaneCount>(bits));
 }
 
+/// The same lanes as a mask of LaneInts (float and int lanes have different mask types; a
+/// single mask move with AVX-512).
+inline LaneInts::mask_type toIntMask(const LaneMask& m) { return LaneInts::mask_type::__from_bitset(m.__to_bitset()); }
+
 // --- shared ----------------------------------------------------------------------------
 template <class F> F clamp(const F& v, const F& lo, const F& hi) { return min(max(v, lo), hi); }
 template <class F> F saturate(const F& v) { return clamp(v, F(0.0f), F(1.0f)); }

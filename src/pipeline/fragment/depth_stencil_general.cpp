@@ -10,9 +10,6 @@ namespace {
 using LaneIntMask = LaneInts::mask_type;
 using LaneDoubles = stdx::rebind_simd_t<double, Lanes>;
 
-// The float and int lane types have different mask types; these move the bits across.
-LaneIntMask toIntMask(const LaneMask& m) { return LaneIntMask::__from_bitset(m.__to_bitset()); }
-
 /// UNORM depth in stored units, round(d * maxValue) as exact float integers (< 2^24), the
 /// same rounding as encodeDepth: clamp to [0, 1] (NaN to 0), exact product in double.
 Lanes unormDepthUnits(const Lanes& depth, double maxValue) {

@@ -360,14 +360,14 @@ class PrimitiveProcessor {
       }
       return triangle(id, a, b, c);
     }
+    const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     if (setsUpInBatches_) {
       batched_[batch_.count] = {id, {a, b, c}};
-      batch_.add({pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW});
+      batch_.add(w[0], w[1], w[2]);
       if (batch_.count == kTriangleBatch) flushBatch();
       return;
     }
     const vec4 p[3] = {position(a), position(b), position(c)};
-    const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     RasterPrimitive* prim = beginPrimitive();
     const SetupResult result = setupTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, w, a + 4, draw_,
                                              viewports_.transform[0], state_.cullMode, state_.frontFace, id,

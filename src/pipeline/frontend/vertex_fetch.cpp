@@ -51,8 +51,8 @@ VertexFetch makeVertexFetch(const VertexLayout& layout, const std::array<VertexS
     const VertexBinding* binding = nullptr;
     for (const VertexBinding& b : layout.bindings)
       if (b.binding == a.binding) binding = &b;
-    if (binding == nullptr || a.binding >= streams.size()) continue;
-    f.bound = true;
+    // createPipeline requires a declared binding below kMaxVertexBindings for every attribute.
+    if (binding == nullptr || a.binding >= streams.size()) continue;  // reads as zero
     f.perInstance = binding->rate == InputRate::Instance;
     f.stride = binding->stride;
     const VertexStream& stream = streams[a.binding];
@@ -70,7 +70,7 @@ void fetchVertex(const VertexFetch& fetch, std::uint32_t vertexIndex, std::uint3
     const AttributeFetch& a = fetch.attributes[i];
     const std::uint64_t element = a.perInstance ? instanceIndex : vertexIndex;
     if (element < a.elements) out[a.location] = decodeAttribute(a.format, a.data + element * a.stride);
-    else out[a.location] = {0.0f, 0.0f, 0.0f, a.bound ? 0.0f : 1.0f};
+    else out[a.location] = {0.0f, 0.0f, 0.0f, 0.0f};
   }
 }
 

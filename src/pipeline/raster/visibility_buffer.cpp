@@ -20,9 +20,6 @@ namespace {
 /// gain as before (1-thread backend, alternating runs: bunny 20.7-22.6 -> 20.1-21.4 ms,
 /// cow 8.7-9.0 -> 8.7-8.9, ogre 16.1-16.7 -> 16.5; 96 made the cow and the ogre slower).
 constexpr std::int64_t kMinDeferredArea = 64;
-
-/// The lanes of a mask as a mask of LaneInts (one mask move with AVX-512).
-LaneInts::mask_type intLanes(const LaneMask& m) { return LaneInts::mask_type::__from_bitset(m.__to_bitset()); }
 }  // namespace
 
 void VisibilityBuffer::begin(const Rect& tile) {
@@ -125,7 +122,7 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
     auto* owners0 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row));
     auto* owners1 = reinterpret_cast<std::int32_t*>(&ownerAt(x, row + kRows - 1));
     LaneInts ids = loadRows(owners0, owners1);
-    stdx::where(intLanes(pass), ids) = static_cast<std::int32_t>(owner);
+    stdx::where(toIntMask(pass), ids) = static_cast<std::int32_t>(owner);
     storeRows(ids, owners0, owners1);
   }
 }
