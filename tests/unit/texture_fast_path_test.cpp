@@ -218,5 +218,87 @@ TEST(TextureFastPath, HugeAndNonFiniteCoordinatesReadInsideTheTexture) {
   }
 }
 
+
+// log2Lanes (the level of detail's logarithm, a polynomial without division) against
+// std::log2 over the floats from the smallest normal to the largest: within 2e-7 absolute of the
+// mantissa's logarithm (the polynomial's 5e-8 and float rounding, a few units in the last place
+// of values up to 1/2), exact at powers of two, -inf for 0 and denormals, inf and NaN kept.
+TEST(TextureLodLogarithm, MatchesStdLog2) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> exponent(-126.0f, 127.9f);
+  double worst = 0.0;
+  for (int batch = 0; batch < 4000; ++batch) {
+    alignas(64) std::array<float, kLaneCount> v;
+    for (float& x : v) x = std::exp2(exponent(rng));
+    const Lanes r = detail::log2Lanes(Lanes(v.data(), stdx::vector_aligned));
+    for (int i = 0; i < kLaneCount; ++i) worst = std::max(worst, std::abs(double(r[i]) - std::log2(double(v[i]))));
+  }
+  // The exponent adds up to 128 in float: the sum rounds by up to half an ulp of it (7.6e-6).
+  EXPECT_LT(worst, 8e-6) << worst;
+  for (int e = -126; e <= 127; ++e) EXPECT_EQ(detail::log2Lanes(std::ldexp(1.0f, e)), float(e)) << e;
+  // Near 1 the mantissa's own error shows: within 2e-7 of log2 over [1/2, 2).
+  double nearOne = 0.0;
+  for (float x = 0.5f; x < 2.0f; x = std::nextafter(x, 3.0f) + 1e-6f)
+    nearOne = std::max(nearOne, std::abs(double(detail::log2Lanes(x)) - std::log2(double(x))));
+  EXPECT_LT(nearOne, 2e-7) << nearOne;
+  EXPECT_EQ(detail::log2Lanes(0.0f), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(detail::log2Lanes(1e-40f), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(detail::log2Lanes(std::numeric_limits<float>::infinity()), std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(detail::log2Lanes(std::numeric_limits<float>::quiet_NaN())));
+}
+
+// The fast path takes the level d_hi from the exponent of rho^2 before the logarithm is
+// computed (LodResult::floorLambda); it must read the levels selectLevels does from the computed
+// LOD, where it matters most: footprints at and one float step around powers of two (LOD at
+// integers and half integers), magnified and beyond the last level, with minLod and maxLod
+// clamps at and between integers, and NaN or infinite derivatives.
+TEST(TextureFastPath, LevelsFromTheExponentAreTheLogarithmsLevels) {
+  const Texture tex = randomRgba8(Format::RGBA8_UNORM, 64, 64, TextureLayout::Tiled, true, 3);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> scales;  // rho in texels of level 0
+  for (int e = -8; e <= 16; ++e) {
+    const float rho = std::ldexp(1.0f, e) * (e % 2 ? 1.41421356f : 1.0f);
+    scales.insert(scales.end(), {rho, std::nextafter(rho, 0.0f), std::nextafter(rho, inf), rho * 1.3f});
+  }
+  const std::array<float, 2> clamps[] = {{0.0f, 1000.0f}, {1.0f, 3.0f}, {1.5f, 2.5f}, {0.3f, 0.7f}, {4.0f, 4.0f}, {-2.0f, 9.5f}};
+  int compared = 0;
+  for (const auto& [minLod, maxLod] : clamps)
+    for (AddressMode mode : {AddressMode::Repeat, AddressMode::ClampToEdge}) {
+      SamplerState state;
+      state.minLod = minLod;
+      state.maxLod = maxLod;
+      state.addressModeU = state.addressModeV = mode;
+      const SampledTexture st(tex, Sampler(state));
+      ASSERT_TRUE(detail::fastBilinearRgba8(tex, state));
+      for (std::size_t first = 0; first < scales.size(); first += kLaneCount) {
+        alignas(64) std::array<float, kLaneCount> u, v, d;
+        for (int i = 0; i < kLaneCount; ++i) {
+          u[i] = 0.1f + 0.037f * i;
+          v[i] = 0.6f - 0.021f * i;
+          d[i] = scales[std::min(first + i, scales.size() - 1)] / 64.0f;
+        }
+        const auto lanes = [](const std::array<float, kLaneCount>& a) { return Lanes(a.data(), stdx::vector_aligned); };
+        const vec2T<Lanes> p{lanes(u), lanes(v)}, dx{lanes(d), Lanes(0.0f)}, dy{Lanes(0.0f), lanes(d)};
+        const vec4T<Lanes> fast = textureGrad(st, p, dx, dy), general = generalKernel<Lanes>(st, p, dx, dy);
+        for (int i = 0; i < kLaneCount; ++i)
+          for (int c = 0; c < 4; ++c)
+            ASSERT_NEAR(fast[c][i], general[c][i], kTolerance)
+                << "rho " << d[i] * 64.0f << " lod clamp " << minLod << ".." << maxLod << " channel " << c;
+        ++compared;
+      }
+      // Derivatives that are NaN or infinite in one lane: the logarithm's levels for all.
+      for (float bad : {nan, inf}) {
+        const vec2T<Lanes> p{Lanes(0.3f), Lanes(0.4f)};
+        Lanes d(2.0f / 64.0f);
+        d[5] = bad;
+        const vec2T<Lanes> dx{d, Lanes(0.0f)}, dy{Lanes(0.0f), d};
+        const vec4T<Lanes> fast = textureGrad(st, p, dx, dy), general = generalKernel<Lanes>(st, p, dx, dy);
+        for (int i = 0; i < kLaneCount; ++i)
+          for (int c = 0; c < 4; ++c) ASSERT_NEAR(fast[c][i], general[c][i], kTolerance) << "bad " << bad << " lane " << i;
+      }
+    }
+  EXPECT_EQ(compared, 6 * 2 * 7);
+}
+
 }  // namespace
 }  // namespace softgpu

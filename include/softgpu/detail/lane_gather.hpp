@@ -66,6 +66,22 @@ template <class F> IntT<F> gatherWords(const std::byte* base, const IntT<F>& byt
   });
 }
 
+/// The 32-bit texels at indices (in 4-byte units) from `base`, one per lane: gatherWords with
+/// the scaling by 4 done by the gather's addressing instead of a shift per lane.
+template <class F> IntT<F> gatherTexelWords(const std::byte* base, const IntT<F>& index) {
+  using I = IntT<F>;
+#if defined(__AVX512F__)
+  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m512i))
+    return std::bit_cast<I>(_mm512_i32gather_epi32(std::bit_cast<__m512i>(index), base, 4));
+#endif
+#if defined(__AVX2__)
+  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m256i))
+    return std::bit_cast<I>(
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), std::bit_cast<__m256i>(index), 4));
+#endif
+  return gatherWords<F>(base, index << 2);
+}
+
 /// The largest lane value (the value itself for a scalar).
 template <class F> float maxLane(const F& v) {
   if constexpr (kIsLanes<F>) return stdx::hmax(v);

@@ -8,7 +8,9 @@
 // once after the sum instead of at every tap (a result differs by rounding only).
 #pragma once
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
@@ -76,24 +78,27 @@ Footprint<F> readFootprint(const Texture& tex, const SamplerState& s, const Leve
   const bool repeatV = s.addressModeV == AddressMode::Repeat && powerOfTwo && inInt32(baseV);
   const TapPair<F> x = repeatU ? repeatPowerOfTwo(baseU, level.width) : wrapPair(baseU, level.width, s.addressModeU);
   const TapPair<F> y = repeatV ? repeatPowerOfTwo(baseV, level.height) : wrapPair(baseV, level.height, s.addressModeV);
-  // Texel index = row part + column part: the bits of the tiled index split by axis.
+  // Texel index = row part + column part, the bits of the tiled index split by axis. Tiled,
+  // y = 4 q + r lies at 16 q blocksPerRow + 4 r = 4 y + q (16 blocksPerRow - 16) and x = 4 p + s
+  // at 16 p + s = x + 12 p.
+  const IntT<F> base = level.offset >> 2;  // in texels: RGBA8 levels start at multiples of 4 bytes
   IntT<F> row[2], column[2];
   if (tex.tiled()) {
-    row[0] = (((y.first >> 2) * level.blocksPerRow) << 4) | ((y.first & 3) << 2);
-    row[1] = (((y.second >> 2) * level.blocksPerRow) << 4) | ((y.second & 3) << 2);
-    column[0] = ((x.first >> 2) << 4) | (x.first & 3);
-    column[1] = ((x.second >> 2) << 4) | (x.second & 3);
+    const IntT<F> rowStep = (level.blocksPerRow - 1) << 4;
+    row[0] = base + (y.first << 2) + (y.first >> 2) * rowStep;
+    row[1] = base + (y.second << 2) + (y.second >> 2) * rowStep;
+    column[0] = x.first + (x.first >> 2) * 12;
+    column[1] = x.second + (x.second >> 2) * 12;
   } else {
-    row[0] = y.first * level.widthInt;
-    row[1] = y.second * level.widthInt;
+    row[0] = base + y.first * level.widthInt;
+    row[1] = base + y.second * level.widthInt;
     column[0] = x.first;
     column[1] = x.second;
   }
   // Unrolled: g++ leaves the loop of the second level's footprint rolled, with the texels
   // stored to the stack and read back.
 #pragma GCC unroll 4
-  for (int t = 0; t < 4; ++t)
-    fp.texel[t] = gatherWords<F>(tex.data(), level.offset + ((row[t >> 1] + column[t & 1]) << 2));
+  for (int t = 0; t < 4; ++t) fp.texel[t] = gatherTexelWords<F>(tex.data(), row[t >> 1] + column[t & 1]);
   return fp;
 }
 
@@ -132,13 +137,32 @@ template <class F> vec4T<F> finishFilter(vec4T<F> sum, bool srgb) {
   return sum;
 }
 
-/// texture() with the level (or the two levels) of an already computed LOD.
+/// selectLevels for mipmapMode Linear with d_hi given as floor(λ) (before the clamps): the
+/// clamps of λ to [minLod, maxLod] and of d' to [0, q] commute with floor, so d_hi is floor(λ)
+/// clamped to their floors; the blend d' - d_hi (d' from the clamped LOD) is kept in [0, 1]
+/// against rounding of the computed λ at integers.
 template <class F>
-vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, const F& clampedLod) {
+MipLevels<F> selectLevelsFromFloor(const SamplerState& s, int levels, const F& clampedLod, const IntT<F>& floorLambda) {
+  const float q = static_cast<float>(levels - 1);
+  const auto levelBound = [&](float lod) { return static_cast<std::int32_t>(std::floor(std::clamp(lod, 0.0f, q))); };
+  const IntT<F> low(levelBound(s.minLod)), high(levelBound(s.maxLod));
+  const IntT<F> hi = min(max(floorLambda, low), high);
+  const F dHi = toFloat<F>(hi);
+  const F blend = safeClamp(safeClamp(clampedLod, 0.0f, q) - dHi, 0.0f, 1.0f);
+  return {hi, toInt(min(dHi + F(1.0f), F(q))), blend};
+}
+
+/// texture() with the level (or the two levels) of an already computed LOD; `floorLambda`, when
+/// given, is floor(λ) of the unclamped LOD (LodResult::floorLambda).
+template <class F>
+vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, const F& clampedLod,
+                             const IntT<F>* floorLambda) {
   const Texture& tex = *st.texture();
   const SamplerState& s = st.sampler();
   const bool srgb = tex.format() == Format::RGBA8_SRGB;
-  const MipLevels<F> m = selectLevels(s.mipmapMode, tex.levels(), clampedLod);
+  const MipLevels<F> m = floorLambda && s.mipmapMode == MipmapMode::Linear
+                             ? selectLevelsFromFloor(s, tex.levels(), clampedLod, *floorLambda)
+                             : selectLevels(s.mipmapMode, tex.levels(), clampedLod);
   // Every level of a power-of-two texture is a power of two (or 1) on each axis: both levels
   // may wrap repeat in integers.
   const bool powerOfTwo = std::has_single_bit(static_cast<unsigned>(tex.levelTable().width[0])) &&

@@ -116,24 +116,32 @@ template <class F> struct LodResult {
   F clamped;       ///< clamped to [minLod, maxLod]
   F probes{1.0f};  ///< N, 1 without anisotropy
   vec3T<F> major;  ///< derivative along the major axis (normalized units)
+  /// Isotropic without bias: floor(λ) from the exponent of ρmax² alone (floor(log2(ρ²) / 2) =
+  /// floor(e / 2) for ρ² = 2^e m, m in [1, 2)), so that the level addresses need not wait
+  /// for the logarithm; only when every lane's ρmax² is finite.
+  bool floorKnown = false;
+  IntT<F> floorLambda{0};
 };
 
-/// log2 in SIMD (the library's std::log2 of a Lanes is one call per lane): the exponent from
-/// the bits, and log of the mantissa m in [sqrt(1/2), sqrt(2)) by the atanh series
-/// 2 (s + s^3/3 + ... + s^9/9), s = (m - 1) / (m + 1), |s| < 0.172: error below 1e-8.
-/// 0 and denormals give -inf-like values (< -126), inf and NaN pass through.
+/// log2 in SIMD (the library's std::log2 of a Lanes is one call per lane): v = 2^e m with the
+/// mantissa m in [sqrt(1/2), sqrt(2)), taken from the bits by one subtraction and shift, and
+/// log2(m) = t p(t), t = m - 1, p a polynomial of degree 7 (minimax, fitted by Lawson's
+/// algorithm; error below 5e-8, 2e-7 with float rounding) evaluated in Estrin's scheme: no
+/// division and a short chain, since the level of detail comes first on a sample's way to its
+/// texel reads. Powers of two give their exponent exactly (t = 0). 0 and denormals give -inf,
+/// inf and NaN pass through.
 template <class F> F log2Lanes(const F& v) {
   using I = IntT<F>;
+  constexpr std::int32_t kSqrtHalfBits = 0x3F3504F3;  // sqrt(1/2)
   const I bits = std::bit_cast<I>(v);
-  F m = std::bit_cast<F>((bits & 0x007FFFFF) | 0x3F800000);  // [1, 2)
-  F e = toFloat<F>(((bits >> 23) & 255) - 127);
-  const Mask<F> high = m > F(1.41421356f);
-  m = select(high, m * F(0.5f), m);
-  e = select(high, e + F(1.0f), e);
-  const F s = (m - F(1.0f)) / (m + F(1.0f)), s2 = s * s;
-  const F series = s * (F(2.0f) + s2 * (F(2.0f / 3.0f) + s2 * (F(0.4f) + s2 * (F(2.0f / 7.0f) + s2 * F(2.0f / 9.0f)))));
-  F r = e + series * F(1.44269504f);
-  r = select(v > F(1.17549435e-38f), r, F(-std::numeric_limits<float>::infinity()));
+  const I e = (bits - kSqrtHalfBits) >> 23;  // arithmetic: exact for every normal v > 0
+  const F t = std::bit_cast<F>(bits - (e << 23)) - F(1.0f);
+  const F t2 = t * t, t4 = t2 * t2;
+  using std::fma;
+  const F low = fma(t2, fma(t, F(-0.360087198f), F(0.48093944f)), fma(t, F(-0.721357149f), F(1.44269477f)));
+  const F high = fma(t2, fma(t, F(-0.145742708f), F(0.236889667f)), fma(t, F(-0.250069343f), F(0.286707565f)));
+  F r = fma(t, fma(t4, high, low), toFloat<F>(e));
+  r = select(v >= F(1.17549435e-38f), r, F(-std::numeric_limits<float>::infinity()));
   return select(v < F(std::numeric_limits<float>::infinity()), r, v);  // inf stays inf, NaN stays NaN
 }
 
@@ -171,7 +179,12 @@ LodResult<F> computeLod(const SamplerState& s, const Texture& tex, int dims, con
     } else {
       // Isotropic (η = 1): log2(ρmax) = log2(max(ρx², ρy²)) / 2, without the square root,
       // which sat on the sample's longest chain (derivatives, LOD, level, address, gather).
-      out.lambda = F(0.5f) * log2Lanes(max(lengthX, lengthY)) + bias;
+      const F rhoSquared = max(lengthX, lengthY);
+      out.lambda = F(0.5f) * log2Lanes(rhoSquared) + bias;
+      if (all(bias == F(0.0f)) && all(rhoSquared < F(std::numeric_limits<float>::infinity()))) {
+        out.floorKnown = true;
+        out.floorLambda = (((std::bit_cast<IntT<F>>(rhoSquared) >> 23) & 255) - 127) >> 1;
+      }
     }
   }
   out.clamped = safeClamp(out.lambda, s.minLod, s.maxLod);
@@ -368,7 +381,7 @@ template <class F> vec4T<F> sample(const SampledTexture& st, const SampleRequest
   const LodResult<F> lod = computeLod(st.sampler(), *st.texture(), filterDims(st.texture()->type()), r);
   const bool plainRequest = !r.compare && r.offset.x == 0 && r.offset.y == 0 && r.offset.z == 0;
   if (plainRequest && fastBilinearRgba8(*st.texture(), st.sampler()))
-    return sampleBilinearRgba8<F>(st, r.coord, lod.clamped);
+    return sampleBilinearRgba8<F>(st, r.coord, lod.clamped, lod.floorKnown ? &lod.floorLambda : nullptr);
   switch (filterDims(st.texture()->type())) {
     case 1: return sampleWithLodOutOfLine<F, 1>(st, r, lod);
     case 3: return sampleWithLodOutOfLine<F, 3>(st, r, lod);
