@@ -44,6 +44,26 @@ template <class F> struct LevelLanes {
 template <class F> LevelLanes<F> gatherLevel(const TextureLevelTable& t, const IntT<F>& level) {
   using I = IntT<F>;
   LevelLanes<F> l;
+#if defined(__AVX512F__)
+  // A column of the table is one vector (16 levels, 16 lanes): each lane's entry by one
+  // permute, whatever the lanes' levels, without taking a level to a scalar register and
+  // reading the table through it (on a sample's chain from its LOD to its texel reads).
+  static_assert(TextureLevelTable::kMaxLevels == 16);
+  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m512i)) {
+    const __m512i index = std::bit_cast<__m512i>(level);
+    const auto entry = [&](const std::array<std::int32_t, 16>& column) {
+      return std::bit_cast<I>(_mm512_permutexvar_epi32(index, _mm512_loadu_si512(column.data())));
+    };
+    l.offset = entry(t.offset);
+    l.widthInt = entry(t.width);
+    l.blocksPerRow = entry(t.blocksPerRow);
+    l.sliceStride = entry(t.sliceStride);
+    l.width = toFloat<F>(l.widthInt);
+    l.height = toFloat<F>(entry(t.height));
+    l.depth = toFloat<F>(entry(t.depth));
+    return l;
+  }
+#endif
   if constexpr (kIsLanes<F>) {
     // Usually every lane is at the same level: one table read then.
     const int first = level[0];

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
@@ -144,7 +143,9 @@ template <class F> vec4T<F> finishFilter(vec4T<F> sum, bool srgb) {
 template <class F>
 MipLevels<F> selectLevelsFromFloor(const SamplerState& s, int levels, const F& clampedLod, const IntT<F>& floorLambda) {
   const float q = static_cast<float>(levels - 1);
-  const auto levelBound = [&](float lod) { return static_cast<std::int32_t>(std::floor(std::clamp(lod, 0.0f, q))); };
+  // floor of a LOD clamped to [0, q] (NaN to 0) by truncation, which equals floor there: no
+  // call to floorf (which g++ makes, with the vector registers spilled around it).
+  const auto levelBound = [&](float lod) { return lod > 0.0f ? static_cast<std::int32_t>(std::min(lod, q)) : 0; };
   const IntT<F> low(levelBound(s.minLod)), high(levelBound(s.maxLod));
   const IntT<F> hi = min(max(floorLambda, low), high);
   const F dHi = toFloat<F>(hi);
