@@ -218,7 +218,6 @@ TEST(TextureFastPath, HugeAndNonFiniteCoordinatesReadInsideTheTexture) {
   }
 }
 
-
 // log2Lanes (the level of detail's logarithm, a polynomial without division) against
 // std::log2 over the floats from the smallest normal to the largest: within 2e-7 absolute of the
 // mantissa's logarithm (the polynomial's 5e-8 and float rounding, a few units in the last place

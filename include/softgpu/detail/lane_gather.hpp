@@ -47,39 +47,36 @@ template <class V, class Fn> V generate(Fn&& fn) {
   else return V([&](auto i) { return fn(static_cast<int>(decltype(i)::value)); });
 }
 
-/// The 32-bit words at byte offsets from `base`, one per lane (unaligned reads are fine).
-template <class F> IntT<F> gatherWords(const std::byte* base, const IntT<F>& byteOffset) {
+/// The 32-bit words at base + kScale * index, one per lane (unaligned reads are fine): one
+/// hardware gather, whose addressing applies the scale (1 or 4), or one read per lane.
+template <int kScale, class F> IntT<F> gatherScaled(const std::byte* base, const IntT<F>& index) {
   using I = IntT<F>;
+  static_assert(kScale == 1 || kScale == 2 || kScale == 4 || kScale == 8);
 #if defined(__AVX512F__)
   if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m512i))
-    return std::bit_cast<I>(_mm512_i32gather_epi32(std::bit_cast<__m512i>(byteOffset), base, 1));
+    return std::bit_cast<I>(_mm512_i32gather_epi32(std::bit_cast<__m512i>(index), base, kScale));
 #endif
 #if defined(__AVX2__)
   if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m256i))
     return std::bit_cast<I>(
-        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), std::bit_cast<__m256i>(byteOffset), 1));
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), std::bit_cast<__m256i>(index), kScale));
 #endif
   return generate<I>([&](int i) {
     std::int32_t w;
-    std::memcpy(&w, base + laneOf(byteOffset, i), 4);
+    std::memcpy(&w, base + static_cast<std::ptrdiff_t>(kScale) * laneOf(index, i), 4);
     return w;
   });
 }
 
-/// The 32-bit texels at indices (in 4-byte units) from `base`, one per lane: gatherWords with
-/// the scaling by 4 done by the gather's addressing instead of a shift per lane.
+/// The 32-bit words at byte offsets from `base`, one per lane.
+template <class F> IntT<F> gatherWords(const std::byte* base, const IntT<F>& byteOffset) {
+  return gatherScaled<1, F>(base, byteOffset);
+}
+
+/// The 32-bit texels at indices (in 4-byte units) from `base`, one per lane: the scaling by 4
+/// done by the gather's addressing instead of a shift per lane.
 template <class F> IntT<F> gatherTexelWords(const std::byte* base, const IntT<F>& index) {
-  using I = IntT<F>;
-#if defined(__AVX512F__)
-  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m512i))
-    return std::bit_cast<I>(_mm512_i32gather_epi32(std::bit_cast<__m512i>(index), base, 4));
-#endif
-#if defined(__AVX2__)
-  if constexpr (kIsLanes<F> && sizeof(I) == sizeof(__m256i))
-    return std::bit_cast<I>(
-        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), std::bit_cast<__m256i>(index), 4));
-#endif
-  return gatherWords<F>(base, index << 2);
+  return gatherScaled<4, F>(base, index);
 }
 
 /// The largest lane value (the value itself for a scalar).
