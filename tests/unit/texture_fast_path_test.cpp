@@ -296,7 +296,8 @@ TEST(TextureFastPath, LevelsFromTheExponentAreTheLogarithmsLevels) {
           for (int c = 0; c < 4; ++c) ASSERT_NEAR(fast[c][i], general[c][i], kTolerance) << "bad " << bad << " lane " << i;
       }
     }
-  EXPECT_EQ(compared, 6 * 2 * 7);
+  const int batches = static_cast<int>((scales.size() + kLaneCount - 1) / kLaneCount);  // 7 of 16 lanes, 13 of 8
+  EXPECT_EQ(compared, 6 * 2 * batches);
 }
 
 }  // namespace
