@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 
 #include "softgpu/detail/texel_fetch.hpp"
 #include "softgpu/detail/texel_wrap.hpp"
@@ -148,16 +149,15 @@ MipLevels<F> selectLevelsFromFloor(const SamplerState& s, int levels, const F& c
   const auto levelBound = [&](float lod) { return lod > 0.0f ? static_cast<std::int32_t>(std::min(lod, q)) : 0; };
   const IntT<F> low(levelBound(s.minLod)), high(levelBound(s.maxLod));
   const IntT<F> hi = min(max(floorLambda, low), high);
-  const F dHi = toFloat<F>(hi);
-  const F blend = safeClamp(safeClamp(clampedLod, 0.0f, q) - dHi, 0.0f, 1.0f);
-  return {hi, toInt(min(dHi + F(1.0f), F(q))), blend};
+  const F blend = safeClamp(safeClamp(clampedLod, 0.0f, q) - toFloat<F>(hi), 0.0f, 1.0f);
+  return {hi, min(hi + 1, IntT<F>(levels - 1)), blend};
 }
 
 /// texture() with the level (or the two levels) of an already computed LOD; `floorLambda`, when
-/// given, is floor(λ) of the unclamped LOD (LodResult::floorLambda).
+/// known, is floor(λ) of the unclamped LOD (LodResult::floorLambda).
 template <class F>
 vec4T<F> sampleBilinearRgba8(const SampledTexture& st, const vec3T<F>& coord, const F& clampedLod,
-                             const IntT<F>* floorLambda) {
+                             const std::optional<IntT<F>>& floorLambda) {
   const Texture& tex = *st.texture();
   const SamplerState& s = st.sampler();
   const bool srgb = tex.format() == Format::RGBA8_SRGB;

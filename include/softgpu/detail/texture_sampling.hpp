@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "softgpu/derivatives.hpp"
 #include "softgpu/detail/depth_compare.hpp"
@@ -119,8 +120,7 @@ template <class F> struct LodResult {
   /// Isotropic without bias: floor(λ) from the exponent of ρmax² alone (floor(log2(ρ²) / 2) =
   /// floor(e / 2) for ρ² = 2^e m, m in [1, 2)), so that the level addresses need not wait
   /// for the logarithm; only when every lane's ρmax² is finite.
-  bool floorKnown = false;
-  IntT<F> floorLambda{0};
+  std::optional<IntT<F>> floorLambda;
 };
 
 /// log2 in SIMD (the library's std::log2 of a Lanes is one call per lane): v = 2^e m with the
@@ -182,7 +182,6 @@ LodResult<F> computeLod(const SamplerState& s, const Texture& tex, int dims, con
       const F rhoSquared = max(lengthX, lengthY);
       out.lambda = F(0.5f) * log2Lanes(rhoSquared) + bias;
       if (all(bias == F(0.0f)) && all(rhoSquared < F(std::numeric_limits<float>::infinity()))) {
-        out.floorKnown = true;
         out.floorLambda = (((std::bit_cast<IntT<F>>(rhoSquared) >> 23) & 255) - 127) >> 1;
       }
     }
@@ -381,7 +380,7 @@ template <class F> vec4T<F> sample(const SampledTexture& st, const SampleRequest
   const LodResult<F> lod = computeLod(st.sampler(), *st.texture(), filterDims(st.texture()->type()), r);
   const bool plainRequest = !r.compare && r.offset.x == 0 && r.offset.y == 0 && r.offset.z == 0;
   if (plainRequest && fastBilinearRgba8(*st.texture(), st.sampler()))
-    return sampleBilinearRgba8<F>(st, r.coord, lod.clamped, lod.floorKnown ? &lod.floorLambda : nullptr);
+    return sampleBilinearRgba8<F>(st, r.coord, lod.clamped, lod.floorLambda);
   switch (filterDims(st.texture()->type())) {
     case 1: return sampleWithLodOutOfLine<F, 1>(st, r, lod);
     case 3: return sampleWithLodOutOfLine<F, 3>(st, r, lod);
