@@ -253,19 +253,25 @@ Grid grid(int n) {
   return g;
 }
 
-/// Draws `vertices` with `indexBytes` as an index buffer of type `type`.
-Frame drawIndexed(const std::vector<Vertex>& vertices, const std::vector<std::byte>& indexBytes, IndexType type,
-                  std::uint32_t count, std::uint32_t firstIndex = 0, std::int32_t vertexOffset = 0,
-                  std::size_t indexBufferOffset = 0) {
-  const Pipeline<IdShader> p = sharedDevice().createPipeline<IdShader>(standardState());
+/// Draws `vertices` with `indexBytes` as an index buffer of type `type`, on `device`.
+Frame drawIndexedOn(Device& device, const std::vector<Vertex>& vertices, const std::vector<std::byte>& indexBytes,
+                    IndexType type, std::uint32_t count, std::uint32_t firstIndex = 0, std::int32_t vertexOffset = 0,
+                    std::size_t indexBufferOffset = 0) {
+  const Pipeline<IdShader> p = device.createPipeline<IdShader>(standardState());
   const Buffer vb = Buffer::fromVector(vertices);
   const Buffer ib{std::span<const std::byte>(indexBytes)};
-  return runPass(sharedDevice(), TargetSpec::sized(kW, kH), [&](CommandBuffer& cb) {
+  return runPass(device, TargetSpec::sized(kW, kH), [&](CommandBuffer& cb) {
     cb.bindPipeline(p);
     cb.bindVertexBuffer(0, vb);
     cb.bindIndexBuffer(ib, type, indexBufferOffset);
     cb.drawIndexed(count, 1, firstIndex, vertexOffset);
   });
+}
+
+Frame drawIndexed(const std::vector<Vertex>& vertices, const std::vector<std::byte>& indexBytes, IndexType type,
+                  std::uint32_t count, std::uint32_t firstIndex = 0, std::int32_t vertexOffset = 0,
+                  std::size_t indexBufferOffset = 0) {
+  return drawIndexedOn(sharedDevice(), vertices, indexBytes, type, count, firstIndex, vertexOffset, indexBufferOffset);
 }
 
 template <class T> std::vector<std::byte> bytesOf(const std::vector<T>& v) {
@@ -347,6 +353,48 @@ TEST(PipelineTopology, PostTransformCacheShadesEachDistinctVertexOnce) {
   const WindowTriangle t{{dvec2{10, 10}, dvec2{50, 12}, dvec2{20, 50}}};
   EXPECT_EQ(s.maskOfX(), referenceCoverage(t, kW, kH));
   EXPECT_EQ(s.at(25, 25).x, 3.0f);  // the last of the three identical triangles
+}
+
+TEST(PipelineTopology, LargeIndexedDrawsMatchTheExpandedDrawOnAnyThreadCount) {
+  // Draws of many index tasks and range blocks (the parallel collection works in blocks of
+  // 65,536), with every vertex of the range used, with unused vertices between the used
+  // ones, in u16 and u32, against the same triangles drawn without indices.
+  struct Case {
+    int n;        // grid side
+    int spacing;  // vertex k of the grid is vertex spacing * k + 1 of the buffer
+    IndexType type;
+  };
+  for (const Case c : {Case{270, 1, IndexType::U32}, Case{270, 2, IndexType::U32}, Case{180, 2, IndexType::U16}}) {
+    const Grid g = grid(c.n);
+    std::vector<Vertex> vertices(std::size_t(c.spacing) * g.vertices.size() + 1, at(-30, -30));  // unused: off screen
+    for (std::size_t k = 0; k < g.vertices.size(); ++k) vertices[c.spacing * k + 1] = g.vertices[k];
+    std::vector<std::uint32_t> indices;
+    std::vector<Vertex> expanded;
+    for (std::uint32_t i : g.indices) {
+      indices.push_back(c.spacing * i + 1);
+      expanded.push_back(g.vertices[i]);
+    }
+    const auto count = static_cast<std::uint32_t>(indices.size());
+    std::vector<std::uint16_t> i16(indices.begin(), indices.end());
+    const std::vector<std::byte> bytes = c.type == IndexType::U16 ? bytesOf(i16) : bytesOf(indices);
+    const std::string label = "grid " + std::to_string(c.n) + ", spacing " + std::to_string(c.spacing) +
+                              (c.type == IndexType::U16 ? ", u16" : ", u32");
+    const Frame want = drawTopology(Topology::TriangleList, expanded);
+    ASSERT_EQ(want.countNot(vec4{0, 0, 0, 0}), 56 * 56) << label;
+    for (int threads : {1, 2, 3}) {
+      Device device{DeviceOptions{.threads = threads}};
+      const Frame f = drawIndexedOn(device, vertices, bytes, c.type, count);
+      EXPECT_EQ(f.color, want.color) << label << ", " << threads << " threads";
+      EXPECT_EQ(f.total().vertexShaderInvocations, g.vertices.size()) << label << ", " << threads << " threads";
+      EXPECT_EQ(f.total().primitivesIn, count / 3) << label;
+      // Three indices past the buffer read as index 0 (robust access): one more triangle,
+      // degenerate and culled, one more vertex shaded, the image unchanged.
+      const Frame past = drawIndexedOn(device, vertices, bytes, c.type, count + 3);
+      EXPECT_EQ(past.color, want.color) << label << ", " << threads << " threads, past the buffer";
+      EXPECT_EQ(past.total().vertexShaderInvocations, g.vertices.size() + 1) << label;
+      EXPECT_EQ(past.total().primitivesIn, count / 3 + 1) << label;
+    }
+  }
 }
 
 }  // namespace

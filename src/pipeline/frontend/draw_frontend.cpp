@@ -2,19 +2,18 @@
 #include "draw_frontend.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <new>
 #include <optional>
-#include <utility>
 #include <vector>
 
 #include "clipping.hpp"
 #include "primitive_assembly.hpp"
 #include "primitive_setup.hpp"
 #include "triangle_batch_setup.hpp"
+#include "vertex_collection.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 
 namespace softgpu::detail {
@@ -25,192 +24,8 @@ namespace {
 /// window coordinates below 2^15 pixels, inside the budget of primitive_setup.cpp.
 constexpr float kGuardBandPixels = 8192.0f;
 
-std::uint32_t readIndex(const IndexSource& src, std::uint64_t position) {
-  const std::size_t size = src.type == IndexType::U16 ? 2 : 4;
-  const std::uint64_t offset = position * size;
-  if (offset + size > src.size) return 0;  // robust: reads past the buffer give index 0
-  if (size == 2) {
-    std::uint16_t v;
-    std::memcpy(&v, src.data + offset, 2);
-    return v;
-  }
-  std::uint32_t v;
-  std::memcpy(&v, src.data + offset, 4);
-  return v;
-}
-
 bool finite(const vec4& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
-}
-
-/// The distinct vertices a draw references, and for each position in its vertex sequence
-/// the slot of its shaded vertex.
-struct VertexSlots {
-  std::uint32_t* unique = nullptr;  ///< vertex indices to shade, in first-use order
-  std::uint32_t uniqueCount = 0;
-  std::uint32_t* slotOf = nullptr;  ///< per sequence position
-};
-
-/// The restart index of a draw (Vulkan 21.1: all ones for the index type), when primitive
-/// restart applies to it: an indexed draw of a strip or fan with primitiveRestartEnable.
-std::optional<std::uint32_t> restartIndexOf(const DrawInput& in) {
-  if (!in.params.indexed || !in.draw->state->primitiveRestartEnable) return std::nullopt;
-  return in.indices.type == IndexType::U16 ? 0xFFFFu : 0xFFFFFFFFu;
-}
-
-/// Entries ahead that the index scan's sequential writes prefetch for writing (four lines).
-constexpr std::uint32_t kWritePrefetchIndices = 64;
-
-/// Index positions (and dense-table entries) per task of the parallel index scan.
-constexpr std::uint32_t kIndicesPerTask = 1u << 16;
-
-/// Whether the distinct vertices of an index range are found by a dense table over it.
-bool denseIndexRange(std::uint64_t range, std::uint32_t count) {
-  return range <= std::max<std::uint64_t>(4ull * count, 1u << 16);
-}
-
-/// The post-transform cache of an indexed draw without primitive restart, in parallel: the
-/// indices are read and the used entries of a dense table over their range marked in tasks;
-/// the distinct vertices then take slots in increasing vertex order (each is shaded alone,
-/// so the order changes no result, and it is the same for any thread count). Returns false,
-/// having only filled vertexOf, when the range is too sparse for a table.
-bool collectVerticesInParallel(const DrawInput& in, FrameArena& arena, ThreadPool& pool, std::uint32_t* vertexOf,
-                               VertexSlots& s) {
-  const command::Draw& d = in.params;
-  const int tasks = static_cast<int>((d.count + kIndicesPerTask - 1) / kIndicesPerTask);
-  std::uint32_t* taskLo = arena.allocate<std::uint32_t>(tasks);
-  std::uint32_t* taskHi = arena.allocate<std::uint32_t>(tasks);
-  pool.parallelFor(tasks, [&](int task, int) {
-    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
-    std::uint32_t lo = UINT32_MAX, hi = 0;
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const std::uint32_t v = static_cast<std::uint32_t>(readIndex(in.indices, std::uint64_t(d.first) + i) + d.vertexOffset);
-      __builtin_prefetch(vertexOf + i + kWritePrefetchIndices, 1);  // see FrameArena::prefetchForWrite
-      vertexOf[i] = v;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    taskLo[task] = lo;
-    taskHi[task] = hi;
-  });
-  const std::uint32_t lo = *std::min_element(taskLo, taskLo + tasks), hi = *std::max_element(taskHi, taskHi + tasks);
-  const std::uint64_t range = std::uint64_t(hi) - lo + 1;
-  if (!denseIndexRange(range, d.count)) return false;
-  // table[v - lo]: first 1 for a used vertex, then its slot.
-  std::uint32_t* table = arena.allocate<std::uint32_t>(range);
-  const int rangeTasks = static_cast<int>((range + kIndicesPerTask - 1) / kIndicesPerTask);
-  const auto rangeBlock = [&](int task) {
-    const std::uint64_t begin = std::uint64_t(task) * kIndicesPerTask;
-    return std::pair{begin, std::min<std::uint64_t>(range, begin + kIndicesPerTask)};
-  };
-  pool.parallelFor(rangeTasks, [&](int task, int) {
-    const auto [begin, end] = rangeBlock(task);
-    std::fill(table + begin, table + end, 0u);
-  });
-  pool.parallelFor(tasks, [&](int task, int) {
-    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
-    // Tasks may mark the same vertex: atomic stores of the same value.
-    for (std::uint32_t i = begin; i < end; ++i) std::atomic_ref<std::uint32_t>(table[vertexOf[i] - lo]).store(1u, std::memory_order_relaxed);
-  });
-  std::uint32_t* firstSlot = arena.allocate<std::uint32_t>(rangeTasks + 1);
-  pool.parallelFor(rangeTasks, [&](int task, int) {
-    const auto [begin, end] = rangeBlock(task);
-    firstSlot[task + 1] = static_cast<std::uint32_t>(std::count(table + begin, table + end, 1u));
-  });
-  firstSlot[0] = 0;
-  for (int t = 0; t < rangeTasks; ++t) firstSlot[t + 1] += firstSlot[t];
-  pool.parallelFor(rangeTasks, [&](int task, int) {
-    const auto [begin, end] = rangeBlock(task);
-    std::uint32_t slot = firstSlot[task];
-    for (std::uint64_t k = begin; k < end; ++k) {
-      if (table[k] == 0u) continue;
-      s.unique[slot] = static_cast<std::uint32_t>(lo + k);
-      table[k] = slot++;
-    }
-  });
-  s.uniqueCount = firstSlot[rangeTasks];
-  pool.parallelFor(tasks, [&](int task, int) {
-    const std::uint32_t begin = task * kIndicesPerTask, end = std::min(d.count, begin + kIndicesPerTask);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      __builtin_prefetch(s.slotOf + i + kWritePrefetchIndices, 1);
-      s.slotOf[i] = table[vertexOf[i] - lo];
-    }
-  });
-  return true;
-}
-
-VertexSlots collectVertices(const DrawInput& in, std::optional<std::uint32_t> restartIndex, FrameArena& arena,
-                            ThreadPool& pool) {
-  const command::Draw& d = in.params;
-  VertexSlots s;
-  s.slotOf = arena.allocate<std::uint32_t>(d.count);
-  s.unique = arena.allocate<std::uint32_t>(d.count);
-  if (!d.indexed) {
-    for (std::uint32_t i = 0; i < d.count; ++i) {
-      s.unique[i] = d.first + i;
-      s.slotOf[i] = i;
-    }
-    s.uniqueCount = d.count;
-    return s;
-  }
-  if (!restartIndex) {
-    std::uint32_t* vertexOf = arena.allocate<std::uint32_t>(d.count);
-    if (collectVerticesInParallel(in, arena, pool, vertexOf, s)) return s;
-    // Sparse indices: sort the distinct ones and find each by binary search.
-    std::copy(vertexOf, vertexOf + d.count, s.unique);
-    std::sort(s.unique, s.unique + d.count);
-    s.uniqueCount = static_cast<std::uint32_t>(std::unique(s.unique, s.unique + d.count) - s.unique);
-    for (std::uint32_t i = 0; i < d.count; ++i)
-      s.slotOf[i] = static_cast<std::uint32_t>(std::lower_bound(s.unique, s.unique + s.uniqueCount, vertexOf[i]) - s.unique);
-    return s;
-  }
-  std::uint32_t* vertexOf = arena.allocate<std::uint32_t>(d.count);
-  // Restart positions assemble nothing: they are neither shaded nor given a slot, and the
-  // distinct vertices are gathered from the others (`used` of them, in order).
-  std::uint32_t* usedPositions = nullptr;
-  std::uint32_t used = d.count;
-  if (restartIndex) {
-    usedPositions = arena.allocate<std::uint32_t>(d.count);
-    used = 0;
-  }
-  std::uint32_t lo = UINT32_MAX, hi = 0;
-  for (std::uint32_t i = 0; i < d.count; ++i) {
-    const std::uint32_t index = readIndex(in.indices, std::uint64_t(d.first) + i);
-    vertexOf[i] = static_cast<std::uint32_t>(index + d.vertexOffset);
-    if (restartIndex) {
-      s.slotOf[i] = UINT32_MAX;
-      if (index == *restartIndex) continue;
-      usedPositions[used++] = i;
-    }
-    lo = std::min(lo, vertexOf[i]);
-    hi = std::max(hi, vertexOf[i]);
-  }
-  const auto position = [&](std::uint32_t k) { return usedPositions ? usedPositions[k] : k; };
-  const std::uint64_t range = used ? std::uint64_t(hi) - lo + 1 : 0;
-  if (denseIndexRange(range, d.count)) {
-    // Dense table over the index range: the post-transform cache of a typical mesh draw.
-    std::uint32_t* slotOfVertex = arena.allocate<std::uint32_t>(range);
-    std::fill(slotOfVertex, slotOfVertex + range, UINT32_MAX);
-    for (std::uint32_t k = 0; k < used; ++k) {
-      const std::uint32_t i = position(k);
-      std::uint32_t& slot = slotOfVertex[vertexOf[i] - lo];
-      if (slot == UINT32_MAX) {
-        slot = s.uniqueCount;
-        s.unique[s.uniqueCount++] = vertexOf[i];
-      }
-      s.slotOf[i] = slot;
-    }
-    return s;
-  }
-  // Sparse indices: sort the distinct ones and find each by binary search.
-  for (std::uint32_t k = 0; k < used; ++k) s.unique[k] = vertexOf[position(k)];
-  std::sort(s.unique, s.unique + used);
-  s.uniqueCount = static_cast<std::uint32_t>(std::unique(s.unique, s.unique + used) - s.unique);
-  for (std::uint32_t k = 0; k < used; ++k) {
-    const std::uint32_t i = position(k);
-    s.slotOf[i] = static_cast<std::uint32_t>(std::lower_bound(s.unique, s.unique + s.uniqueCount, vertexOf[i]) - s.unique);
-  }
-  return s;
 }
 
 /// Shaded vertices per vertex-shading task, and primitives per frontend chunk: large enough
@@ -307,12 +122,12 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
 /// to arrive here (22 ns from the core's own L3), about a triangle's whole setup time.
 constexpr std::uint32_t kPrefetchTriangles = 8;
 
-/// Prefetches the shaded vertex and the preparation of a sequence position (none for a
-/// restart index).
-void prefetchVertex(const VertexSlots& slots, std::uint32_t position, const float* shaded, std::size_t stride,
+/// Prefetches the shaded vertex and the preparation of a slot (none for a restart index's).
+/// Always inlined: g++'s interprocedural analysis counts a prefetch as free of side effects,
+/// finds this function const, and drops the calls whose (void) result nobody uses.
+[[gnu::always_inline]] inline void prefetchVertex(std::uint32_t slot, std::uint32_t uniqueCount, const float* shaded, std::size_t stride,
                     const VertexPrep* prep) {
-  const std::uint32_t slot = slots.slotOf[position];
-  if (slot >= slots.uniqueCount) return;
+  if (slot >= uniqueCount) return;
   __builtin_prefetch(shaded + slot * stride);
   __builtin_prefetch(shaded + (slot + 1) * stride - 1);
   __builtin_prefetch(prep + slot);
@@ -679,28 +494,30 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
       const int firstChunk = target.bins.addChunks(chunks);
       target.pool.parallelFor(chunks, [&](int chunk, int) {
         PrimitiveProcessor processor(in, *viewports, target, firstChunk + chunk);
-        const auto vertex = [&](std::uint32_t position) { return shaded + slots.slotOf[position] * stride; };
         const std::uint32_t begin = group + chunk * perChunk;
         const std::uint32_t end = std::min(groupEnd, begin + perChunk);
-        visitRuns(state.topology, runs, runCount, begin, end,
-                  [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-                    switch (verticesPerPrimitive(state.topology)) {
-                      case 1: processor.point(id, vertex(i0)); break;
-                      case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-                      default:
-                        if (prep) {
-                          for (std::uint32_t k = 0; k < 3; ++k)
-                            if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < d.count)
-                              prefetchVertex(slots, ahead, shaded, stride, prep);
-                          const std::uint32_t s0 = slots.slotOf[i0], s1 = slots.slotOf[i1], s2 = slots.slotOf[i2];
-                          processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
-                                             prep[s0], prep[s1], prep[s2]);
-                        } else {
-                          processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
-                        }
-                        break;
-                    }
-                  });
+        withSlotLookup(slots, [&](const auto slotOf) {
+          const auto vertex = [&](std::uint32_t position) { return shaded + slotOf(position) * stride; };
+          visitRuns(state.topology, runs, runCount, begin, end,
+                    [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+                      switch (verticesPerPrimitive(state.topology)) {
+                        case 1: processor.point(id, vertex(i0)); break;
+                        case 2: processor.line(id, vertex(i0), vertex(i1)); break;
+                        default:
+                          if (prep) {
+                            for (std::uint32_t k = 0; k < 3; ++k)
+                              if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < d.count)
+                                prefetchVertex(slotOf(ahead), slots.uniqueCount, shaded, stride, prep);
+                            const std::uint32_t s0 = slotOf(i0), s1 = slotOf(i1), s2 = slotOf(i2);
+                            processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
+                                               prep[s0], prep[s1], prep[s2]);
+                          } else {
+                            processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
+                          }
+                          break;
+                      }
+                    });
+        });
         chunkStats[chunk] = processor.finish();
       });
       std::uint64_t binned = 0;
