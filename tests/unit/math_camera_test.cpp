@@ -21,13 +21,15 @@ void expectNear(const dvec3& actual, const dvec3& expected, double tol) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], tol) << "component " << i;
 }
 
-/// One camera setup: projection, the depth range it produces, and which window depths are its
-/// near and far planes (after a viewport with depth [0, 1]).
+/// One camera setup: projection, the depth range it produces, which window depths are its
+/// near and far planes (after a viewport with depth [0, 1]), and whether the far one lies at
+/// infinity.
 struct Camera {
   std::string name;
   dmat4 proj;
   ClipDepthRange range;
   double nearDepth, farDepth;
+  bool farAtInfinity = false;
 };
 
 std::vector<Camera> cameras() {
@@ -36,9 +38,9 @@ std::vector<Camera> cameras() {
       {"perspective", perspective(fovy, aspect, n, f), kZeroToOne, 0.0, 1.0},
       {"perspectiveGl", perspective(fovy, aspect, n, f, kMinusOneToOne), kMinusOneToOne, 0.0, 1.0},
       {"reverseZ", perspectiveReverseZ(fovy, aspect, n, f), kZeroToOne, 1.0, 0.0},
-      {"infinite", perspectiveInfinite(fovy, aspect, n), kZeroToOne, 0.0, 1.0},
-      {"infiniteGl", perspectiveInfinite(fovy, aspect, n, kMinusOneToOne), kMinusOneToOne, 0.0, 1.0},
-      {"reverseZInfinite", perspectiveReverseZInfinite(fovy, aspect, n), kZeroToOne, 1.0, 0.0},
+      {"infinite", perspectiveInfinite(fovy, aspect, n), kZeroToOne, 0.0, 1.0, true},
+      {"infiniteGl", perspectiveInfinite(fovy, aspect, n, kMinusOneToOne), kMinusOneToOne, 0.0, 1.0, true},
+      {"reverseZInfinite", perspectiveReverseZInfinite(fovy, aspect, n), kZeroToOne, 1.0, 0.0, true},
       {"frustum", frustum(-0.3, 0.5, -0.2, 0.4, n, f), kZeroToOne, 0.0, 1.0},
       {"ortho", orthographic(-4.0, 4.0, -3.0, 3.0, n, f), kZeroToOne, 0.0, 1.0},
       {"orthoGl", orthographic(-4.0, 4.0, -3.0, 3.0, n, f, kMinusOneToOne), kMinusOneToOne, 0.0, 1.0},
@@ -101,11 +103,14 @@ TEST(MathCamera, PixelRayPassesThroughTheUnprojectedNearAndFarPoints) {
     EXPECT_NEAR(length(ray.direction), 1.0, 1e-12);
     const dvec3 nearPoint = unproject(dvec3(px, py, cam.nearDepth), kView, cam.proj, kViewport, cam.range);
     expectNear(ray.origin, nearPoint, 1e-9);
-    // The far plane of an infinite projection is at infinity; a depth part way there is finite.
+    // The far plane of an infinite projection is at infinity: unprojected, its homogeneous w
+    // is 0 in exact arithmetic and whatever rounding leaves in floating point (0, or 1e-16 of
+    // either sign, a point far out on the ray or behind the eye), so only depths part way
+    // there are checked.
     const double deepDepth = cam.farDepth * 0.75 + cam.nearDepth * 0.25;
     for (double depth : {cam.farDepth, deepDepth}) {
+      if (cam.farAtInfinity && depth == cam.farDepth) continue;
       const dvec3 farPoint = unproject(dvec3(px, py, depth), kView, cam.proj, kViewport, cam.range);
-      if (!std::isfinite(farPoint.x)) continue;  // reverse-Z infinite: depth 0 is at infinity
       const double t = length(farPoint - ray.origin);
       EXPECT_GT(t, 0.0);
       expectNear(ray.at(t), farPoint, 1e-9 * (1 + t));

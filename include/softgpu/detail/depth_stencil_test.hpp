@@ -36,7 +36,10 @@ inline LaneMask depthStencilTestLanes(const PipelineState& state, const StencilO
   const LaneInts stored = loadQuadWords(*depthImage, batch, layout);
   live = live && compareDepth(ds.compareOp, depth, std::bit_cast<Lanes>(stored));
   if (ds.writeEnable) {
-    storeQuadWords(*depthImage, batch, std::bit_cast<LaneInts>(depth), live);
+    // The lanes that failed (or are not covered) write back what they read.
+    LaneInts merged = stored;
+    stdx::where(toIntMask(live), merged) = std::bit_cast<LaneInts>(depth);
+    storeWholeQuadWords(*depthImage, batch, merged);
   }
   return live;
 }

@@ -146,4 +146,33 @@ inline void storeQuadWords(Image& image, const QuadBatch& batch, const LaneInts&
   storeQuads(image, batch, texels.data(), live);
 }
 
+/// The 32-bit texels of every quad of the batch, all four lanes of each (the caller has merged
+/// the lanes it keeps with what it read): plain 64-bit stores, two per quad. A load of the
+/// same quad soon after, as the next small triangle's depth test makes, takes its values from
+/// the store buffer; after a masked store it would wait for the store to retire.
+inline void storeWholeQuadWords(Image& image, const QuadBatch& batch, const LaneInts& values) {
+#if defined(__AVX512F__)
+  if constexpr (kLaneCount == 16) {
+    const std::size_t pitch = image.rowPitch();
+    const __m512i v = static_cast<__m512i>(values);
+    constexpr auto kAllLanes = static_cast<__mmask8>(-1);  // see storeQuadWords
+    const auto quad = [&](int q, __m128i texels) {
+      std::byte* top = image.texel(batch.x[q], batch.y[q]);
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(top), texels);
+      _mm_storeh_pd(reinterpret_cast<double*>(top + pitch), _mm_castsi128_pd(texels));
+    };
+    switch (batch.count) {
+      default: quad(3, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 3)); [[fallthrough]];
+      case 3: quad(2, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 2)); [[fallthrough]];
+      case 2: quad(1, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 1)); [[fallthrough]];
+      case 1: quad(0, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 0)); [[fallthrough]];
+      case 0: break;
+    }
+    return;
+  }
+#endif
+  const auto texels = std::bit_cast<std::array<std::uint32_t, kLaneCount>>(values);
+  storeQuads(image, batch, texels.data(), LaneMask(true));
+}
+
 }  // namespace softgpu::detail
