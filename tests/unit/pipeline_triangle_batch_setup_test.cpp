@@ -67,6 +67,11 @@ void expectSamePlane(const ScreenPlane& a, const ScreenPlane& b, const char* fie
   expectSameBits(a.c, b.c, field);
 }
 
+void expectSamePlane(const ScreenGradient& a, const ScreenGradient& b, const char* field) {
+  expectSameBits(a.a, b.a, field);
+  expectSameBits(a.b, b.b, field);
+}
+
 void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& single) {
   EXPECT_EQ(batched.kind, single.kind);
   EXPECT_EQ(batched.frontFacing, single.frontFacing);

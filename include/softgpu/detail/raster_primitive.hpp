@@ -17,6 +17,13 @@ struct ScreenPlane {
   float a = 0.0f, b = 0.0f, c = 0.0f;
 };
 
+/// An affine function of window position that is zero at the reference point, as a
+/// barycentric of the other vertices is at vertex 0: value(x, y) = a * (x - refX) + b * (y - refY).
+/// Stored without the plane's constant, it keeps four of them out of every record.
+struct ScreenGradient {
+  float a = 0.0f, b = 0.0f;
+};
+
 enum class PrimitiveKind : std::uint8_t { Triangle, Line, Point };
 
 struct RasterPrimitive {
@@ -30,8 +37,9 @@ struct RasterPrimitive {
   // (the value at vertex 0 and the differences to vertices 1 and 2). noperspective varyings
   // use the screen-linear barycentrics linearB_i instead. Flat varyings have zero differences.
   float refX = 0.0f, refY = 0.0f;
-  ScreenPlane perspB1, perspB2, invW;
-  ScreenPlane linearB1, linearB2;
+  ScreenGradient perspB1, perspB2;
+  ScreenPlane invW;
+  ScreenGradient linearB1, linearB2;
   ScreenPlane depth;
   float minDepth = 0.0f, maxDepth = 1.0f;  ///< the viewport's depth range, to clamp to
   const float* attributes = nullptr;       ///< 3 * N floats, N = the draw's varying count
@@ -45,10 +53,15 @@ struct RasterPrimitive {
   // A and B are coordinate differences (< 2^24 within the guard band) and fit 32 bits, which
   // keeps the record small; users widen them to 64 bits before multiplying.
   std::int32_t edgeA[3]{}, edgeB[3]{};
-  std::int64_t edgeC[3]{};
-
-  // Lines: window endpoints; one fragment per pixel column (x-major) or row (y-major).
-  float lineX0 = 0.0f, lineY0 = 0.0f, lineX1 = 0.0f, lineY1 = 0.0f;
+  union {
+    std::int64_t edgeC[3]{};
+    /// Lines, which have no edge functions: the window endpoints x0, y0, x1, y1; one fragment
+    /// per pixel column (x-major) or row (y-major).
+    float lineEnds[4];
+  };
 };
+// Each record is written by the frontend and read back by the backend once per binned primitive:
+// its size is frame time (docs/performance.md), so it should only grow on purpose.
+static_assert(sizeof(RasterPrimitive) == 160, "RasterPrimitive changed size");
 
 }  // namespace softgpu::detail

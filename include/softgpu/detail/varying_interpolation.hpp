@@ -15,6 +15,12 @@ inline Lanes evaluatePlane(const ScreenPlane& p, const Lanes& dx, const Lanes& d
   return p.a * dx + p.b * dy + p.c;
 }
 
+/// A gradient's value, rounded as the plane with a zero constant was: the + 0 turns a sum of
+/// -0 into +0, so results stay bit for bit those of a stored zero.
+inline Lanes evaluateGradient(const ScreenGradient& g, const Lanes& dx, const Lanes& dy) {
+  return g.a * dx + g.b * dy + 0.0f;
+}
+
 /// Fills `varyings` at positions (refX + dx, refY + dy); invW is the invW plane there.
 template <class S, class VaryingsF>
 void interpolateVaryings(const RasterPrimitive& prim, const Lanes& dx, const Lanes& dy, const Lanes& invW,
@@ -22,8 +28,8 @@ void interpolateVaryings(const RasterPrimitive& prim, const Lanes& dx, const Lan
   constexpr int kFloats = varyingFloatCount<S>();
   if constexpr (kFloats > 0) {
     const Lanes w = 1.0f / invW;
-    const Lanes b1 = evaluatePlane(prim.perspB1, dx, dy) * w;
-    const Lanes b2 = evaluatePlane(prim.perspB2, dx, dy) * w;
+    const Lanes b1 = evaluateGradient(prim.perspB1, dx, dy) * w;
+    const Lanes b2 = evaluateGradient(prim.perspB2, dx, dy) * w;
     Lanes l1 = b1, l2 = b2;
     constexpr bool kAnyLinear = [] {
       for (int k = 0; k < kFloats; ++k)
@@ -31,8 +37,8 @@ void interpolateVaryings(const RasterPrimitive& prim, const Lanes& dx, const Lan
       return false;
     }();
     if constexpr (kAnyLinear) {
-      l1 = evaluatePlane(prim.linearB1, dx, dy);
-      l2 = evaluatePlane(prim.linearB2, dx, dy);
+      l1 = evaluateGradient(prim.linearB1, dx, dy);
+      l2 = evaluateGradient(prim.linearB2, dx, dy);
     }
     static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
     Lanes* v = reinterpret_cast<Lanes*>(&varyings);

@@ -145,10 +145,10 @@ void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, cons
   const double ta = dx / len2, tb = dy / len2;
   out.refX = static_cast<float>(x0);
   out.refY = static_cast<float>(y0);
-  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb), 0.0f};
+  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb)};
   out.linearB2 = {};
   const double q0 = w0.invW, q1 = w1.invW;
-  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1), 0.0f};
+  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1)};
   out.perspB2 = {};
   out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
   out.depth = {static_cast<float>(ta * (w1.z - w0.z)), static_cast<float>(tb * (w1.z - w0.z)), w0.z};
@@ -205,11 +205,11 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3],
   const double l2a = static_cast<double>(w[0].y - w[1].y) * inv, l2b = static_cast<double>(w[1].x - w[0].x) * inv;
   out.refX = static_cast<float>(static_cast<double>(w[0].x) / kSubpixelScale);
   out.refY = static_cast<float>(static_cast<double>(w[0].y) / kSubpixelScale);
-  out.linearB1 = {static_cast<float>(l1a), static_cast<float>(l1b), 0.0f};
-  out.linearB2 = {static_cast<float>(l2a), static_cast<float>(l2b), 0.0f};
+  out.linearB1 = {static_cast<float>(l1a), static_cast<float>(l1b)};
+  out.linearB2 = {static_cast<float>(l2a), static_cast<float>(l2b)};
   const double q0 = w[0].invW, q1 = w[1].invW, q2 = w[2].invW;
-  out.perspB1 = {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1), 0.0f};
-  out.perspB2 = {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2), 0.0f};
+  out.perspB1 = {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1)};
+  out.perspB2 = {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2)};
   // The sums of two products as one fused multiply-add each, spelled out: left to the
   // compiler's contraction, the batched setup (triangle_batch_setup.cpp) could round differently.
   out.invW = {static_cast<float>(std::fma(l1a, q1 - q0, l2a * (q2 - q0))),
@@ -240,10 +240,10 @@ SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const 
   out.draw = &draw;
   const double x0 = static_cast<double>(w[0].x) / kSubpixelScale, y0 = static_cast<double>(w[0].y) / kSubpixelScale;
   const double x1 = static_cast<double>(w[1].x) / kSubpixelScale, y1 = static_cast<double>(w[1].y) / kSubpixelScale;
-  out.lineX0 = static_cast<float>(x0);
-  out.lineY0 = static_cast<float>(y0);
-  out.lineX1 = static_cast<float>(x1);
-  out.lineY1 = static_cast<float>(y1);
+  out.lineEnds[0] = static_cast<float>(x0);
+  out.lineEnds[1] = static_cast<float>(y0);
+  out.lineEnds[2] = static_cast<float>(x1);
+  out.lineEnds[3] = static_cast<float>(y1);
   setBounds(out, static_cast<std::int32_t>(std::floor(std::min(x0, x1))),
             static_cast<std::int32_t>(std::floor(std::max(x0, x1))),
             static_cast<std::int32_t>(std::floor(std::min(y0, y1))),

@@ -80,10 +80,10 @@ inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const 
   out.maxY = setup.maxY[lane];
   out.refX = setup.refX[lane];
   out.refY = setup.refY[lane];
-  out.linearB1 = {setup.linear[0][lane], setup.linear[1][lane], 0.0f};
-  out.linearB2 = {setup.linear[2][lane], setup.linear[3][lane], 0.0f};
-  out.perspB1 = {setup.persp[0][lane], setup.persp[1][lane], 0.0f};
-  out.perspB2 = {setup.persp[2][lane], setup.persp[3][lane], 0.0f};
+  out.linearB1 = {setup.linear[0][lane], setup.linear[1][lane]};
+  out.linearB2 = {setup.linear[2][lane], setup.linear[3][lane]};
+  out.perspB1 = {setup.persp[0][lane], setup.persp[1][lane]};
+  out.perspB2 = {setup.persp[2][lane], setup.persp[3][lane]};
   out.invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]};
   out.depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]};
   out.minDepth = vp.minDepth;

@@ -44,7 +44,7 @@ void rasterizeLine(const RasterPrimitive& l, const Rect& tile, QuadEmitter& emit
   const std::int32_t minY = std::max(l.minY, tile.y), maxY = std::min(l.maxY, tile.y + tile.height - 1);
   if (minX > maxX || minY > maxY) return;
   TileBlockMasks masks(tile, minX, minY, maxX, maxY);
-  const double x0 = l.lineX0, y0 = l.lineY0, x1 = l.lineX1, y1 = l.lineY1;
+  const double x0 = l.lineEnds[0], y0 = l.lineEnds[1], x1 = l.lineEnds[2], y1 = l.lineEnds[3];
   const double dx = x1 - x0, dy = y1 - y0;
   const bool xMajor = std::abs(dx) >= std::abs(dy);
   // Walk the major axis: pixel i is drawn when its center c = i + 0.5 lies in [lo, hi).
