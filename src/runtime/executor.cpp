@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pipeline/frontend/draw_frontend.hpp"
+#include "pipeline/frontend/primitive_setup.hpp"
 #include "pipeline/raster/tile_backend.hpp"
 #include "resolve.hpp"
 #include "softgpu/error.hpp"
@@ -183,6 +184,8 @@ DrawInput Executor::drawInput(const PipelineBase& pipeline, const void* uniforms
   const StencilState& stencil = pipeline.state().stencil;
   context->stencilReference[0] = stencil.dynamicReference ? dynamicStencilReference[0] : stencil.front.reference;
   context->stencilReference[1] = stencil.dynamicReference ? dynamicStencilReference[1] : stencil.back.reference;
+  for (int i = 0; i < viewportCount(pipeline.state()); ++i)
+    context->depthRanges[i] = viewportDepthRange(pipeline.state(), i);
   context->hasDepthAttachment = pass.target.depth != nullptr;
   if (pass.target.depth) context->depthFormat = pass.target.depth->format();
   DrawInput input;

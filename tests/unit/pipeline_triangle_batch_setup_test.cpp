@@ -94,8 +94,7 @@ void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& sin
   expectSamePlane(batched.perspB2, single.perspB2, "perspB2");
   expectSamePlane(batched.invW, single.invW, "invW");
   expectSamePlane(batched.depth, single.depth, "depth");
-  expectSameBits(batched.minDepth, single.minDepth, "minDepth");
-  expectSameBits(batched.maxDepth, single.maxDepth, "maxDepth");
+  EXPECT_EQ(batched.viewport, single.viewport);
 }
 
 TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {

@@ -156,6 +156,25 @@ TEST(PipelineViewports, OneAndSeveralThreadsAgree) {
   EXPECT_EQ(a.depth, b.depth);
 }
 
+TEST(PipelineViewports, EachViewportClampsDepthToItsOwnRange) {
+  // With depth clamp nothing is clipped at near and far: fragments beyond a viewport's depth
+  // range take its nearer bound, whichever viewport's primitive they are. The right half's
+  // range is reversed (minDepth > maxDepth), so its window depth falls as NDC depth rises.
+  const std::vector<Viewport> halves = {{0, 0, 32, 64, 0.2f, 0.4f}, {32, 0, 32, 64, 0.9f, 0.6f}};
+  PipelineState s = multiState(halves);
+  s.depthClampEnable = true;
+  s.depth = {true, true, CompareOp::Always};
+  for (const float z : {-3.0f, 3.0f}) {
+    const vec4 color{1, 1, 1, 1};
+    const std::vector<Vertex> screen = {{{-1, -1, z, 1}, color}, {{1, -1, z, 1}, color}, {{1, 1, z, 1}, color},
+                                        {{-1, -1, z, 1}, color}, {{1, 1, z, 1}, color},  {{-1, 1, z, 1}, color}};
+    const Frame f = drawMulti(sharedDevice(), s, ViewportShader{}, screen, 2);  // instance i: viewport i
+    const float left = z < 0 ? 0.2f : 0.4f, right = z < 0 ? 0.9f : 0.6f;
+    for (int y = 0; y < kH; y += 7)
+      for (int x = 0; x < kW; x += 3) EXPECT_EQ(f.depthAt(x, y), x < 32 ? left : right) << x << "," << y << " z " << z;
+  }
+}
+
 TEST(PipelineViewports, BadViewportListsAreApiErrors) {
   const auto expectError = [](const PipelineState& s, const std::string& part) {
     try {

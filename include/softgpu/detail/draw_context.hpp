@@ -79,6 +79,12 @@ struct PipelineKernels {
 /// attachment held before does not matter. Implemented in src/pipeline/fragment_overwrite.cpp.
 int overwrittenAttachments(const PipelineState& state, int colorOutputs);
 
+/// The window depths a viewport's fragments are clamped to: [min, max] of its minDepth and
+/// maxDepth (Vulkan "Depth Test").
+struct DepthRange {
+  float min = 0.0f, max = 1.0f;
+};
+
 struct DrawContext {
   const PipelineState* state = nullptr;
   const PipelineKernels* kernels = nullptr;
@@ -90,6 +96,11 @@ struct DrawContext {
   /// The pass's depth attachment format (depth bias needs its resolvable difference).
   bool hasDepthAttachment = false;
   Format depthFormat = Format::D32_FLOAT;
+  /// Per viewport (RasterPrimitive::viewport): kept here, not in every setup record.
+  std::array<DepthRange, kMaxViewports> depthRanges{};
 };
+
+/// The depth range a primitive's fragments are clamped to.
+inline const DepthRange& depthRangeOf(const RasterPrimitive& p) { return p.draw->depthRanges[p.viewport]; }
 
 }  // namespace softgpu::detail

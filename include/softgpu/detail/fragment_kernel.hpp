@@ -28,7 +28,8 @@ struct LaneGeometry {
     py = stdx::static_simd_cast<Lanes>(layout.y) + 0.5f;
     dx = px - prim.refX;
     dy = py - prim.refY;
-    depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+    const DepthRange& range = depthRangeOf(prim);
+    depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(range.min), Lanes(range.max));
   }
 };
 
@@ -88,7 +89,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
   if constexpr (!kEarlyDepth) {
     live = live && !out.discarded;
     const Lanes finalDepth =
-        shaderWritesDepth<S>() ? clamp(out.depth, Lanes(prim.minDepth), Lanes(prim.maxDepth)) : depth;
+        shaderWritesDepth<S>() ? clamp(out.depth, Lanes(depthRangeOf(prim).min), Lanes(depthRangeOf(prim).max)) : depth;
     live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, finalDepth,
                                  live);
   }

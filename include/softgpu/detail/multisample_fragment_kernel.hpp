@@ -33,7 +33,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
   const SampleLocations& locations = standardSampleLocations(samples);
   // Alpha to coverage needs the shader's alpha before any depth write.
   const bool early = kShaderAllowsEarlyDepth && !ms.alphaToCoverageEnable;
-  const Lanes minDepth(prim.minDepth), maxDepth(prim.maxDepth);
+  const Lanes minDepth(depthRangeOf(prim).min), maxDepth(depthRangeOf(prim).max);
 
   const LaneLayout layout(batch);
   const Lanes px = stdx::static_simd_cast<Lanes>(layout.x) + 0.5f;

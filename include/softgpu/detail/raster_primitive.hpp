@@ -29,6 +29,7 @@ enum class PrimitiveKind : std::uint8_t { Triangle, Line, Point };
 struct RasterPrimitive {
   PrimitiveKind kind = PrimitiveKind::Triangle;
   bool frontFacing = true;
+  std::uint8_t viewport = 0;  ///< its index, which selects the depth range (DrawContext::depthRanges)
   std::uint32_t primitiveId = 0;
   const DrawContext* draw = nullptr;
 
@@ -41,7 +42,6 @@ struct RasterPrimitive {
   ScreenPlane invW;
   ScreenGradient linearB1, linearB2;
   ScreenPlane depth;
-  float minDepth = 0.0f, maxDepth = 1.0f;  ///< the viewport's depth range, to clamp to
   const float* attributes = nullptr;       ///< 3 * N floats, N = the draw's varying count
 
   /// Pixels that may be covered, inclusive, already clipped to the scissor and target.
@@ -62,6 +62,6 @@ struct RasterPrimitive {
 };
 // Each record is written by the frontend and read back by the backend once per binned primitive:
 // its size is frame time (docs/performance.md), so it should only grow on purpose.
-static_assert(sizeof(RasterPrimitive) == 160, "RasterPrimitive changed size");
+static_assert(sizeof(RasterPrimitive) == 152, "RasterPrimitive changed size");
 
 }  // namespace softgpu::detail

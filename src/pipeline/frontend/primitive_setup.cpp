@@ -15,6 +15,11 @@ int viewportCount(const PipelineState& state) {
   return state.viewports.empty() ? 1 : static_cast<int>(state.viewports.size());
 }
 
+DepthRange viewportDepthRange(const PipelineState& state, int viewportIndex) {
+  const Viewport vp = !state.viewports.empty() ? state.viewports[viewportIndex] : state.viewport.value_or(Viewport{});
+  return {std::min(vp.minDepth, vp.maxDepth), std::max(vp.minDepth, vp.maxDepth)};
+}
+
 ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight,
                                         int viewportIndex) {
   const Viewport vp = !state.viewports.empty()
@@ -37,8 +42,9 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
     t.depthScale = (vp.maxDepth - vp.minDepth) * 0.5f;
     t.depthOffset = (vp.maxDepth + vp.minDepth) * 0.5f;
   }
-  t.minDepth = std::min(vp.minDepth, vp.maxDepth);
-  t.maxDepth = std::max(vp.minDepth, vp.maxDepth);
+  const DepthRange range = viewportDepthRange(state, viewportIndex);
+  t.minDepth = range.min;
+  t.maxDepth = range.max;
   // GPUs scissor to the viewport implicitly; with a guard band we must do it explicitly.
   std::int32_t x0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.x)));
   std::int32_t y0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.y)));
@@ -55,6 +61,7 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
   t.y0 = y0;
   t.x1 = std::max(x0, x1);
   t.y1 = std::max(y0, y1);
+  t.index = static_cast<std::uint8_t>(viewportIndex);
   return t;
 }
 
@@ -152,8 +159,7 @@ void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, cons
   out.perspB2 = {};
   out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
   out.depth = {static_cast<float>(ta * (w1.z - w0.z)), static_cast<float>(tb * (w1.z - w0.z)), w0.z};
-  out.minDepth = vp.minDepth;
-  out.maxDepth = vp.maxDepth;
+  out.viewport = vp.index;
 }
 
 }  // namespace
@@ -222,8 +228,7 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3],
     biasedZ0 += depthBiasOffset(bias, dzdx, dzdy, r);
   }
   out.depth = {static_cast<float>(dzdx), static_cast<float>(dzdy), static_cast<float>(biasedZ0)};
-  out.minDepth = vp.minDepth;
-  out.maxDepth = vp.maxDepth;
+  out.viewport = vp.index;
   writeAttributes(draw, v[0].varyings, v[1].varyings, v[2].varyings, flatSource, attributeStorage);
   out.attributes = attributeStorage;
   return SetupResult::Rasterize;
@@ -309,8 +314,7 @@ SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const Draw
   out.linearB1 = out.linearB2 = out.perspB1 = out.perspB2 = {};
   out.invW = {0.0f, 0.0f, w.invW};
   out.depth = {0.0f, 0.0f, w.z};
-  out.minDepth = vp.minDepth;
-  out.maxDepth = vp.maxDepth;
+  out.viewport = vp.index;
   writeAttributes(draw, v.varyings, nullptr, nullptr, flatSource, attributeStorage);
   out.attributes = attributeStorage;
   return SetupResult::Rasterize;

@@ -21,6 +21,7 @@ struct ViewportTransform {
   float minDepth, maxDepth;
   /// Pixels that may receive fragments: viewport ∩ scissor ∩ target, half-open.
   std::int32_t x0, y0, x1, y1;
+  std::uint8_t index;  ///< of the viewport, recorded in its primitives
 };
 
 /// The transform of viewport `viewportIndex` (of PipelineState::viewports, or the single
@@ -29,6 +30,8 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
                                         int viewportIndex = 0);
 /// How many viewports a primitive may select from (at least 1).
 int viewportCount(const PipelineState& state);
+/// The depth range of viewport `viewportIndex`, as makeViewportTransform's minDepth and maxDepth.
+DepthRange viewportDepthRange(const PipelineState& state, int viewportIndex);
 
 /// A vertex after clipping: clip position and its varyings.
 struct SetupVertex {

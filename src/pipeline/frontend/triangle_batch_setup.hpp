@@ -86,8 +86,7 @@ inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const 
   out.perspB2 = {setup.persp[2][lane], setup.persp[3][lane]};
   out.invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]};
   out.depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]};
-  out.minDepth = vp.minDepth;
-  out.maxDepth = vp.maxDepth;
+  out.viewport = vp.index;
 }
 
 }  // namespace softgpu::detail

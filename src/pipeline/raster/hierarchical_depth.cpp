@@ -33,8 +33,9 @@ DepthBounds blockDepthBounds(const RasterPrimitive& t, std::int32_t x, std::int3
   // terms' magnitudes bounds the sum of those errors with room to spare.
   const double margin = (std::max(std::abs(ax0), std::abs(ax1)) + std::max(std::abs(by0), std::abs(by1)) + std::abs(c)) *
                         std::ldexp(1.0, -20);
-  lo = std::clamp(lo - margin, double(t.minDepth), double(t.maxDepth));
-  hi = std::clamp(hi + margin, double(t.minDepth), double(t.maxDepth));
+  const DepthRange& range = depthRangeOf(t);
+  lo = std::clamp(lo - margin, double(range.min), double(range.max));
+  hi = std::clamp(hi + margin, double(range.min), double(range.max));
   return {lo, hi};
 }
 

@@ -107,7 +107,7 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
     if (test.testEnable) {
       const Lanes py = stdx::static_simd_cast<Lanes>(LaneInts(row) + kRow) + 0.5f;
       const Lanes dy = py - prim.refY;
-      const Lanes z = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(prim.minDepth), Lanes(prim.maxDepth));
+      const Lanes z = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(depthRangeOf(prim).min), Lanes(depthRangeOf(prim).max));
       float* row0 = reinterpret_cast<float*>(depth.texel(x, row));
       float* row1 = reinterpret_cast<float*>(depth.texel(x, row + kRows - 1));
       Lanes values = loadRows(row0, row1);
