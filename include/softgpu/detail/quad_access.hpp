@@ -106,6 +106,25 @@ void storeQuads(Image& image, const QuadBatch& batch, const Texel* values, const
   }
 }
 
+#if defined(__AVX512F__)
+/// Calls store(q, texels) for each quad q of the batch, texels its four lanes of `values`
+/// (16 lanes).
+template <class Store> void forEachBatchQuad(const QuadBatch& batch, const LaneInts& values, Store&& store) {
+  const __m512i v = static_cast<__m512i>(values);
+  // Zero-masked extracts, also for the low quad: the plain extract (and g++ 12's
+  // _mm512_castsi512_si128, built on it) fills an operand with a self-initialized value that
+  // g++ 12 reports as maybe uninitialized wherever it is inlined (GCC bug 105593).
+  constexpr auto kAllLanes = static_cast<__mmask8>(-1);
+  switch (batch.count) {
+    default: store(3, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 3)); [[fallthrough]];
+    case 3: store(2, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 2)); [[fallthrough]];
+    case 2: store(1, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 1)); [[fallthrough]];
+    case 1: store(0, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 0)); [[fallthrough]];
+    case 0: break;
+  }
+}
+#endif
+
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 /// The 32-bit values of one quad's lanes (corner 2 * dy + dx) stored as two masked pairs, the
 /// upper at `top` and the lower `pitch` bytes on; only the `corners` bits are written, with no
@@ -122,23 +141,11 @@ inline void storeQuadWords(Image& image, const QuadBatch& batch, const LaneInts&
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   if constexpr (kLaneCount == 16) {
     const std::size_t pitch = image.rowPitch();
-    const __m512i v = static_cast<__m512i>(values);
     const auto bits = static_cast<unsigned>(laneBits(live));
-    // Zero-masked extracts, also for the low quad: the plain extract (and g++ 12's
-    // _mm512_castsi512_si128, built on it) fills an operand with a self-initialized value that
-    // g++ 12 reports as maybe uninitialized wherever it is inlined (GCC bug 105593).
-    constexpr auto kAllLanes = static_cast<__mmask8>(-1);
-    const auto quad = [&](int q, __m128i texels) {
+    forEachBatchQuad(batch, values, [&](int q, __m128i texels) {
       const auto corners = static_cast<__mmask8>((bits >> (4 * q)) & 15u);
       storeQuadPairs(image.texel(batch.x[q], batch.y[q]), pitch, corners, texels);
-    };
-    switch (batch.count) {
-      default: quad(3, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 3)); [[fallthrough]];
-      case 3: quad(2, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 2)); [[fallthrough]];
-      case 2: quad(1, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 1)); [[fallthrough]];
-      case 1: quad(0, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 0)); [[fallthrough]];
-      case 0: break;
-    }
+    });
     return;
   }
 #endif
@@ -154,20 +161,11 @@ inline void storeWholeQuadWords(Image& image, const QuadBatch& batch, const Lane
 #if defined(__AVX512F__)
   if constexpr (kLaneCount == 16) {
     const std::size_t pitch = image.rowPitch();
-    const __m512i v = static_cast<__m512i>(values);
-    constexpr auto kAllLanes = static_cast<__mmask8>(-1);  // see storeQuadWords
-    const auto quad = [&](int q, __m128i texels) {
+    forEachBatchQuad(batch, values, [&](int q, __m128i texels) {
       std::byte* top = image.texel(batch.x[q], batch.y[q]);
       _mm_storel_epi64(reinterpret_cast<__m128i*>(top), texels);
       _mm_storeh_pd(reinterpret_cast<double*>(top + pitch), _mm_castsi128_pd(texels));
-    };
-    switch (batch.count) {
-      default: quad(3, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 3)); [[fallthrough]];
-      case 3: quad(2, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 2)); [[fallthrough]];
-      case 2: quad(1, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 1)); [[fallthrough]];
-      case 1: quad(0, _mm512_maskz_extracti32x4_epi32(kAllLanes, v, 0)); [[fallthrough]];
-      case 0: break;
-    }
+    });
     return;
   }
 #endif
