@@ -175,6 +175,25 @@ TEST(PipelineViewports, EachViewportClampsDepthToItsOwnRange) {
   }
 }
 
+TEST(PipelineViewports, ViewportsAndScissorsFarOutsideTheTargetDrawNothingThere) {
+  // A viewport may lie anywhere and a scissor reach past the target: the pixels that can
+  // receive fragments are clamped to the target (so bounds fit a record's 16 bits), and what
+  // lies beyond draws nothing, at 2^15 pixels and beyond as below it.
+  const std::vector<Vertex> v = mesh(7, 40);
+  const Viewport inside{0, 0, 32, 32, 0, 1};
+  for (const float far : {64.0f, 32768.0f, 1e9f}) {
+    const std::vector<Viewport> viewports = {inside, {far, 0, 64, 64, 0, 1}, {0, far, 64, 64, 0, 1}, {-far, -far, 16, 16, 0, 1}};
+    const Frame got = drawMulti(sharedDevice(), multiState(viewports), ViewportShader{}, v, 4);
+    const Frame want = drawSeparately({inside}, {}, {v});
+    EXPECT_EQ(got.color, want.color) << "viewports at " << far;
+    const auto edge = static_cast<std::int32_t>(std::min(far, 1e9f));
+    const std::vector<Rect> scissors = {{0, 0, 64, 64}, {edge, 0, 64, 64}, {0, edge, 64, 64}, {-edge, -edge, 8, 8}};
+    const Frame scissored =
+        drawMulti(sharedDevice(), multiState(std::vector<Viewport>(4, inside), scissors), ViewportShader{}, v, 4);
+    EXPECT_EQ(scissored.color, want.color) << "scissors at " << edge;
+  }
+}
+
 TEST(PipelineViewports, BadViewportListsAreApiErrors) {
   const auto expectError = [](const PipelineState& s, const std::string& part) {
     try {

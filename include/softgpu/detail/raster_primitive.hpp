@@ -44,8 +44,9 @@ struct RasterPrimitive {
   ScreenPlane depth;
   const float* attributes = nullptr;       ///< 3 * N floats, N = the draw's varying count
 
-  /// Pixels that may be covered, inclusive, already clipped to the scissor and target.
-  std::int32_t minX = 0, minY = 0, maxX = -1, maxY = -1;
+  /// Pixels that may be covered, inclusive, already clipped to the scissor and target: 16 bits
+  /// hold any target's (Image::kMaxDimension); users widen them before arithmetic.
+  std::int16_t minX = 0, minY = 0, maxX = -1, maxY = -1;
 
   // Triangles: edge functions E_i(s) = edgeA[i] * s.x + edgeB[i] * s.y + edgeC[i] at sample
   // positions s in 1/256 pixel (pixel (i, j) samples at (256 i + 128, 256 j + 128)), oriented
@@ -62,6 +63,6 @@ struct RasterPrimitive {
 };
 // Each record is written by the frontend and read back by the backend once per binned primitive:
 // its size is frame time (docs/performance.md), so it should only grow on purpose.
-static_assert(sizeof(RasterPrimitive) == 152, "RasterPrimitive changed size");
+static_assert(sizeof(RasterPrimitive) == 144, "RasterPrimitive changed size");
 
 }  // namespace softgpu::detail

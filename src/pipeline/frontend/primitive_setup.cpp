@@ -46,10 +46,13 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
   t.minDepth = range.min;
   t.maxDepth = range.max;
   // GPUs scissor to the viewport implicitly; with a guard band we must do it explicitly.
-  std::int32_t x0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.x)));
-  std::int32_t y0 = static_cast<std::int32_t>(std::max(0.0f, std::floor(vp.y)));
-  std::int32_t x1 = static_cast<std::int32_t>(std::min<float>(targetWidth, std::ceil(vp.x + vp.width)));
-  std::int32_t y1 = static_cast<std::int32_t>(std::min<float>(targetHeight, std::ceil(vp.y + vp.height)));
+  // Clamped to the target before the conversion (a viewport may lie anywhere), and below
+  // kept within it, so that every primitive's bounds fit the record's 16 bits.
+  const auto pixel = [](float v, int size) { return static_cast<std::int32_t>(std::clamp(v, 0.0f, float(size))); };
+  std::int32_t x0 = pixel(std::floor(vp.x), targetWidth);
+  std::int32_t y0 = pixel(std::floor(vp.y), targetHeight);
+  std::int32_t x1 = pixel(std::ceil(vp.x + vp.width), targetWidth);
+  std::int32_t y1 = pixel(std::ceil(vp.y + vp.height), targetHeight);
   if (scissor) {
     const Rect& s = *scissor;
     x0 = std::max(x0, s.x);
@@ -57,10 +60,11 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
     x1 = std::min<std::int64_t>(x1, std::int64_t(s.x) + s.width);
     y1 = std::min<std::int64_t>(y1, std::int64_t(s.y) + s.height);
   }
-  t.x0 = x0;
-  t.y0 = y0;
-  t.x1 = std::max(x0, x1);
-  t.y1 = std::max(y0, y1);
+  // 0 <= x0 <= x1 <= the target's width (a scissor may lie outside it); empty stays empty.
+  t.x1 = std::max(x1, 0);
+  t.y1 = std::max(y1, 0);
+  t.x0 = std::min(x0, t.x1);
+  t.y0 = std::min(y0, t.y1);
   t.index = static_cast<std::uint8_t>(viewportIndex);
   return t;
 }
@@ -88,17 +92,17 @@ void sampleRange(std::int64_t lo, std::int64_t hi, std::int32_t& first, std::int
   last = static_cast<std::int32_t>(floorDiv(hi - half, kSubpixelScale));
 }
 
+static_assert(Image::kMaxDimension <= INT16_MAX, "a record's 16-bit pixel bounds hold every target's pixels");
+
 /// Sets the primitive's pixel bounds to [x0, x1] x [y0, y1] within the viewport's pixels.
 void setBounds(RasterPrimitive& p, std::int32_t x0, std::int32_t x1, std::int32_t y0, std::int32_t y1,
                const ViewportTransform& vp) {
-  p.minX = x0;
-  p.maxX = x1;
-  p.minY = y0;
-  p.maxY = y1;
-  p.minX = std::max(p.minX, vp.x0);
-  p.minY = std::max(p.minY, vp.y0);
-  p.maxX = std::min(p.maxX, vp.x1 - 1);
-  p.maxY = std::min(p.maxY, vp.y1 - 1);
+  // Clamped in 32 bits, into the viewport's pixels and one past them, so that the record's
+  // 16 bits hold the bounds and a range that misses the viewport stays empty (min > max).
+  p.minX = static_cast<std::int16_t>(std::clamp(x0, vp.x0, vp.x1));
+  p.minY = static_cast<std::int16_t>(std::clamp(y0, vp.y0, vp.y1));
+  p.maxX = static_cast<std::int16_t>(std::clamp(x1, vp.x0 - 1, vp.x1 - 1));
+  p.maxY = static_cast<std::int16_t>(std::clamp(y1, vp.y0 - 1, vp.y1 - 1));
 }
 
 /// Edge functions and pixel bounds of a triangle of nonzero `area`; false when its bounds

@@ -74,10 +74,11 @@ inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const 
     out.edgeB[i] = setup.edgeB[i][lane];
     out.edgeC[i] = setup.edgeC[i][lane];
   }
-  out.minX = setup.minX[lane];
-  out.maxX = setup.maxX[lane];
-  out.minY = setup.minY[lane];
-  out.maxY = setup.maxY[lane];
+  // Within the viewport's pixels (a kept triangle covers some), so within 16 bits.
+  out.minX = static_cast<std::int16_t>(setup.minX[lane]);
+  out.maxX = static_cast<std::int16_t>(setup.maxX[lane]);
+  out.minY = static_cast<std::int16_t>(setup.minY[lane]);
+  out.maxY = static_cast<std::int16_t>(setup.maxY[lane]);
   out.refX = setup.refX[lane];
   out.refY = setup.refY[lane];
   out.linearB1 = {setup.linear[0][lane], setup.linear[1][lane]};

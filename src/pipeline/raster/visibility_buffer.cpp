@@ -57,8 +57,8 @@ std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const Atta
   if (run_.size() == kMaxRun) resolve(attachments, countersByDraw);
   run_.push_back(&primitive);
   // The run's pixels lie within its primitives' bounds: the resolve scans only those.
-  const std::int32_t x0 = std::max(primitive.minX, tile_.x), x1 = std::min(primitive.maxX, tile_.x + tile_.width - 1);
-  const std::int32_t y0 = std::max(primitive.minY, tile_.y), y1 = std::min(primitive.maxY, tile_.y + tile_.height - 1);
+  const std::int32_t x0 = std::max<std::int32_t>(primitive.minX, tile_.x), x1 = std::min<std::int32_t>(primitive.maxX, tile_.x + tile_.width - 1);
+  const std::int32_t y0 = std::max<std::int32_t>(primitive.minY, tile_.y), y1 = std::min<std::int32_t>(primitive.maxY, tile_.y + tile_.height - 1);
   if (x0 > x1 || y0 > y1) return static_cast<std::uint32_t>(run_.size());
   if (maxX_ < minX_) {
     minX_ = x0, maxX_ = x1, minY_ = y0, maxY_ = y1;
