@@ -16,8 +16,6 @@ namespace {
 
 ViewportTransform scissoredViewport() {
   ViewportTransform vp{};
-  vp.minDepth = 0.25f;
-  vp.maxDepth = 0.75f;
   vp.x0 = 7;
   vp.y0 = 3;
   vp.x1 = 190;

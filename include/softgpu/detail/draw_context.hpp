@@ -103,4 +103,10 @@ struct DrawContext {
 /// The depth range a primitive's fragments are clamped to.
 inline const DepthRange& depthRangeOf(const RasterPrimitive& p) { return p.draw->depthRanges[p.viewport]; }
 
+/// Fragment depths clamped to the primitive's depth range.
+inline Lanes clampToDepthRange(const RasterPrimitive& p, const Lanes& depth) {
+  const DepthRange& range = depthRangeOf(p);
+  return clamp(depth, Lanes(range.min), Lanes(range.max));
+}
+
 }  // namespace softgpu::detail

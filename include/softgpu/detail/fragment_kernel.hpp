@@ -28,8 +28,7 @@ struct LaneGeometry {
     py = stdx::static_simd_cast<Lanes>(layout.y) + 0.5f;
     dx = px - prim.refX;
     dy = py - prim.refY;
-    const DepthRange& range = depthRangeOf(prim);
-    depth = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(range.min), Lanes(range.max));
+    depth = clampToDepthRange(prim, evaluatePlane(prim.depth, dx, dy));
   }
 };
 
@@ -89,7 +88,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
   if constexpr (!kEarlyDepth) {
     live = live && !out.discarded;
     const Lanes finalDepth =
-        shaderWritesDepth<S>() ? clamp(out.depth, Lanes(depthRangeOf(prim).min), Lanes(depthRangeOf(prim).max)) : depth;
+        shaderWritesDepth<S>() ? clampToDepthRange(prim, out.depth) : depth;
     live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, batch, layout, finalDepth,
                                  live);
   }

@@ -33,7 +33,6 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
   const SampleLocations& locations = standardSampleLocations(samples);
   // Alpha to coverage needs the shader's alpha before any depth write.
   const bool early = kShaderAllowsEarlyDepth && !ms.alphaToCoverageEnable;
-  const Lanes minDepth(depthRangeOf(prim).min), maxDepth(depthRangeOf(prim).max);
 
   const LaneLayout layout(batch);
   const Lanes px = stdx::static_simd_cast<Lanes>(layout.x) + 0.5f;
@@ -42,7 +41,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
   const auto offsetOf = [&](int s) {
     return vec2{locations.at[s].x / 16.0f - 0.5f, locations.at[s].y / 16.0f - 0.5f};
   };
-  const auto sampleDepth = [&](vec2 o) { return clamp(evaluatePlane(prim.depth, dx + o.x, dy + o.y), minDepth, maxDepth); };
+  const auto sampleDepth = [&](vec2 o) { return clampToDepthRange(prim, evaluatePlane(prim.depth, dx + o.x, dy + o.y)); };
 
   // Lines and points are front-facing (Vulkan "Stencil Test").
   const StencilOpState& stencilFace = prim.frontFacing ? state.stencil.front : state.stencil.back;
@@ -82,7 +81,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       if (!early) {
         live = live && !out.discarded;
         if (ms.alphaToCoverageEnable) live = live && alphaToCoverageLanes(out.color[0].w, s, samples);
-        const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : depth;
+        const Lanes finalDepth = shaderWritesDepth<S>() ? clampToDepthRange(prim, out.depth) : depth;
         live = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout,
                                      finalDepth, live);
       }
@@ -121,7 +120,7 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatchMultisample(const RasterPrimitive& p
       m = m && !out.discarded;
       if (ms.alphaToCoverageEnable) m = m && alphaToCoverageLanes(out.color[0].w, s, samples);
       // A shader-written depth is the fragment's: the same for all of its samples.
-      const Lanes finalDepth = shaderWritesDepth<S>() ? clamp(out.depth, minDepth, maxDepth) : sampleDepth(offsetOf(s));
+      const Lanes finalDepth = shaderWritesDepth<S>() ? clampToDepthRange(prim, out.depth) : sampleDepth(offsetOf(s));
       m = depthStencilTestLanes(state, stencilFace, stencilReference, attachments.depth, plane.batch, plane.layout,
                                 finalDepth, m);
     }

@@ -3,6 +3,7 @@
 // triangles, lines and points, so one fragment kernel serves all three.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "softgpu/pipeline_state.hpp"
@@ -61,6 +62,15 @@ struct RasterPrimitive {
     float lineEnds[4];
   };
 };
+/// A primitive's pixel bounds within a tile, inclusive, widened to 32 bits (empty: min > max).
+struct TileBounds {
+  std::int32_t minX, minY, maxX, maxY;
+};
+inline TileBounds boundsInTile(const RasterPrimitive& p, const Rect& tile) {
+  return {std::max<std::int32_t>(p.minX, tile.x), std::max<std::int32_t>(p.minY, tile.y),
+          std::min<std::int32_t>(p.maxX, tile.x + tile.width - 1), std::min<std::int32_t>(p.maxY, tile.y + tile.height - 1)};
+}
+
 // Each record is written by the frontend and read back by the backend once per binned primitive:
 // its size is frame time (docs/performance.md), so it should only grow on purpose.
 static_assert(sizeof(RasterPrimitive) == 144, "RasterPrimitive changed size");

@@ -72,8 +72,7 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
   set->count = viewportCount(state);
   for (int i = 0; i < set->count; ++i) {
     set->transform[i] = makeViewportTransform(state, width, height, i);
-    const Viewport vp = !state.viewports.empty() ? state.viewports[i]
-                                                 : state.viewport.value_or(Viewport{0, 0, float(width), float(height), 0, 1});
+    const Viewport vp = viewportOf(state, i, width, height);
     set->planes[i] = makeTriangleClipPlanes(state.clipDepthRange, vp.width, vp.height, kGuardBandPixels);
   }
   return set;
@@ -125,8 +124,8 @@ constexpr std::uint32_t kPrefetchTriangles = 8;
 /// Prefetches the shaded vertex and the preparation of a slot (none for a restart index's).
 /// Always inlined: g++'s interprocedural analysis counts a prefetch as free of side effects,
 /// finds this function const, and drops the calls whose (void) result nobody uses.
-[[gnu::always_inline]] inline void prefetchVertex(std::uint32_t slot, std::uint32_t uniqueCount, const float* shaded, std::size_t stride,
-                    const VertexPrep* prep) {
+[[gnu::always_inline]] inline void prefetchVertex(std::uint32_t slot, std::uint32_t uniqueCount, const float* shaded,
+                                                  std::size_t stride, const VertexPrep* prep) {
   if (slot >= uniqueCount) return;
   __builtin_prefetch(shaded + slot * stride);
   __builtin_prefetch(shaded + (slot + 1) * stride - 1);

@@ -15,17 +15,19 @@ int viewportCount(const PipelineState& state) {
   return state.viewports.empty() ? 1 : static_cast<int>(state.viewports.size());
 }
 
+Viewport viewportOf(const PipelineState& state, int index, int targetWidth, int targetHeight) {
+  if (!state.viewports.empty()) return state.viewports[index];
+  return state.viewport.value_or(Viewport{0.0f, 0.0f, static_cast<float>(targetWidth), static_cast<float>(targetHeight)});
+}
+
 DepthRange viewportDepthRange(const PipelineState& state, int viewportIndex) {
-  const Viewport vp = !state.viewports.empty() ? state.viewports[viewportIndex] : state.viewport.value_or(Viewport{});
+  const Viewport vp = viewportOf(state, viewportIndex, 0, 0);  // the default's size is not its depth range
   return {std::min(vp.minDepth, vp.maxDepth), std::max(vp.minDepth, vp.maxDepth)};
 }
 
 ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight,
                                         int viewportIndex) {
-  const Viewport vp = !state.viewports.empty()
-                          ? state.viewports[viewportIndex]
-                          : state.viewport.value_or(Viewport{0.0f, 0.0f, static_cast<float>(targetWidth),
-                                                             static_cast<float>(targetHeight), 0.0f, 1.0f});
+  const Viewport vp = viewportOf(state, viewportIndex, targetWidth, targetHeight);
   const std::optional<Rect>& scissorOfAll = state.scissor;
   const std::optional<Rect> scissor =
       state.scissors.empty() ? scissorOfAll : std::optional<Rect>(state.scissors[viewportIndex]);
@@ -42,9 +44,6 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
     t.depthScale = (vp.maxDepth - vp.minDepth) * 0.5f;
     t.depthOffset = (vp.maxDepth + vp.minDepth) * 0.5f;
   }
-  const DepthRange range = viewportDepthRange(state, viewportIndex);
-  t.minDepth = range.min;
-  t.maxDepth = range.max;
   // GPUs scissor to the viewport implicitly; with a guard band we must do it explicitly.
   // Clamped to the target before the conversion (a viewport may lie anywhere), and below
   // kept within it, so that every primitive's bounds fit the record's 16 bits.

@@ -18,19 +18,21 @@ inline constexpr int kSubpixelScale = 1 << kSubpixelBits;
 struct ViewportTransform {
   float scaleX, offsetX, scaleY, offsetY;  ///< window = ndc * scale + offset (scaleY < 0: y down)
   float depthScale, depthOffset;
-  float minDepth, maxDepth;
   /// Pixels that may receive fragments: viewport ∩ scissor ∩ target, half-open.
   std::int32_t x0, y0, x1, y1;
   std::uint8_t index;  ///< of the viewport, recorded in its primitives
 };
 
+/// Viewport `index` of the state: of `viewports`, or the single `viewport`, which by default
+/// covers the target with depths [0, 1].
+Viewport viewportOf(const PipelineState& state, int index, int targetWidth, int targetHeight);
 /// The transform of viewport `viewportIndex` (of PipelineState::viewports, or the single
 /// viewport when that is empty) with its scissor.
 ViewportTransform makeViewportTransform(const PipelineState& state, int targetWidth, int targetHeight,
                                         int viewportIndex = 0);
 /// How many viewports a primitive may select from (at least 1).
 int viewportCount(const PipelineState& state);
-/// The depth range of viewport `viewportIndex`, as makeViewportTransform's minDepth and maxDepth.
+/// The depth range of viewport `viewportIndex` (DrawContext::depthRanges).
 DepthRange viewportDepthRange(const PipelineState& state, int viewportIndex);
 
 /// A vertex after clipping: clip position and its varyings.

@@ -26,13 +26,6 @@ bool denseIndexRange(std::uint64_t range, std::uint32_t count) {
   return range <= std::max<std::uint64_t>(4ull * count, 1u << 16);
 }
 
-template <class IndexT>
-IndexT loadIndex(const std::byte* at) {
-  IndexT index;
-  std::memcpy(&index, at, sizeof index);
-  return index;
-}
-
 /// [begin, end) of task `task` over `size` items, kIndicesPerTask each.
 std::pair<std::uint64_t, std::uint64_t> taskItems(int task, std::uint64_t size) {
   const std::uint64_t begin = std::uint64_t(task) * kIndicesPerTask;

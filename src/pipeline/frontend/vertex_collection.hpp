@@ -10,19 +10,19 @@
 
 namespace softgpu::detail {
 
+/// The index (16 or 32 bits) stored at `at`, which need not be aligned.
+template <class IndexT> IndexT loadIndex(const std::byte* at) {
+  IndexT index;
+  std::memcpy(&index, at, sizeof index);
+  return index;
+}
+
 /// Index `position` of the bound index buffer; robust: a read past the buffer gives index 0.
 inline std::uint32_t readIndex(const IndexSource& src, std::uint64_t position) {
   const std::size_t size = src.type == IndexType::U16 ? 2 : 4;
   const std::uint64_t offset = position * size;
   if (offset + size > src.size) return 0;
-  if (size == 2) {
-    std::uint16_t v;
-    std::memcpy(&v, src.data + offset, 2);
-    return v;
-  }
-  std::uint32_t v;
-  std::memcpy(&v, src.data + offset, 4);
-  return v;
+  return size == 2 ? loadIndex<std::uint16_t>(src.data + offset) : loadIndex<std::uint32_t>(src.data + offset);
 }
 
 /// The restart index of a draw (Vulkan 21.1: all ones for the index type), when primitive
@@ -70,9 +70,7 @@ struct SlotThroughIndex {
   std::uint32_t offsetBelowLo;  ///< vertexOffset - lo: index + this = vertex - lo
   const std::uint32_t* slotOfVertex;
   std::uint32_t operator()(std::uint32_t position) const {
-    IndexT index;
-    std::memcpy(&index, indices + std::size_t(position) * sizeof(IndexT), sizeof index);
-    const std::uint32_t entry = index + offsetBelowLo;
+    const std::uint32_t entry = loadIndex<IndexT>(indices + std::size_t(position) * sizeof(IndexT)) + offsetBelowLo;
     if constexpr (kTable) return slotOfVertex[entry];
     return entry;
   }

@@ -40,8 +40,7 @@ class TileBlockMasks {
 }  // namespace
 
 void rasterizeLine(const RasterPrimitive& l, const Rect& tile, QuadEmitter& emitter) {
-  const std::int32_t minX = std::max<std::int32_t>(l.minX, tile.x), maxX = std::min<std::int32_t>(l.maxX, tile.x + tile.width - 1);
-  const std::int32_t minY = std::max<std::int32_t>(l.minY, tile.y), maxY = std::min<std::int32_t>(l.maxY, tile.y + tile.height - 1);
+  const auto [minX, minY, maxX, maxY] = boundsInTile(l, tile);
   if (minX > maxX || minY > maxY) return;
   TileBlockMasks masks(tile, minX, minY, maxX, maxY);
   const double x0 = l.lineEnds[0], y0 = l.lineEnds[1], x1 = l.lineEnds[2], y1 = l.lineEnds[3];

@@ -6,8 +6,7 @@
 namespace softgpu::detail {
 
 void rasterizePoint(const RasterPrimitive& p, const Rect& tile, QuadEmitter& emitter) {
-  const std::int32_t minX = std::max<std::int32_t>(p.minX, tile.x), maxX = std::min<std::int32_t>(p.maxX, tile.x + tile.width - 1);
-  const std::int32_t minY = std::max<std::int32_t>(p.minY, tile.y), maxY = std::min<std::int32_t>(p.maxY, tile.y + tile.height - 1);
+  const auto [minX, minY, maxX, maxY] = boundsInTile(p, tile);
   if (minX > maxX || minY > maxY) return;
   for (std::int32_t by = minY & ~(kBlockSize - 1); by <= maxY; by += kBlockSize)
     for (std::int32_t bx = minX & ~(kBlockSize - 1); bx <= maxX; bx += kBlockSize)

@@ -92,8 +92,7 @@ bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], c
 
 void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
   if (emitter.samples() > 1) return rasterizeTriangleSamples(t, tile, emitter);
-  const std::int32_t minX = std::max<std::int32_t>(t.minX, tile.x), maxX = std::min<std::int32_t>(t.maxX, tile.x + tile.width - 1);
-  const std::int32_t minY = std::max<std::int32_t>(t.minY, tile.y), maxY = std::min<std::int32_t>(t.maxY, tile.y + tile.height - 1);
+  const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
   if (minX > maxX || minY > maxY) return;
   static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
   if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)

@@ -26,8 +26,7 @@ void extremes(std::int64_t a, std::int64_t lo, std::int64_t hi, std::int64_t& mn
 }  // namespace
 
 void rasterizeTriangleSamples(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
-  const std::int32_t minX = std::max<std::int32_t>(t.minX, tile.x), maxX = std::min<std::int32_t>(t.maxX, tile.x + tile.width - 1);
-  const std::int32_t minY = std::max<std::int32_t>(t.minY, tile.y), maxY = std::min<std::int32_t>(t.maxY, tile.y + tile.height - 1);
+  const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
   if (minX > maxX || minY > maxY) return;
   const SampleLocations& locations = standardSampleLocations(emitter.samples());
   const int samples = locations.count;

@@ -57,8 +57,7 @@ std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const Atta
   if (run_.size() == kMaxRun) resolve(attachments, countersByDraw);
   run_.push_back(&primitive);
   // The run's pixels lie within its primitives' bounds: the resolve scans only those.
-  const std::int32_t x0 = std::max<std::int32_t>(primitive.minX, tile_.x), x1 = std::min<std::int32_t>(primitive.maxX, tile_.x + tile_.width - 1);
-  const std::int32_t y0 = std::max<std::int32_t>(primitive.minY, tile_.y), y1 = std::min<std::int32_t>(primitive.maxY, tile_.y + tile_.height - 1);
+  const auto [x0, y0, x1, y1] = boundsInTile(primitive, tile_);
   if (x0 > x1 || y0 > y1) return static_cast<std::uint32_t>(run_.size());
   if (maxX_ < minX_) {
     minX_ = x0, maxX_ = x1, minY_ = y0, maxY_ = y1;
@@ -107,7 +106,7 @@ void VisibilityBuffer::recordBlock(const RasterPrimitive& prim, std::int32_t x, 
     if (test.testEnable) {
       const Lanes py = stdx::static_simd_cast<Lanes>(LaneInts(row) + kRow) + 0.5f;
       const Lanes dy = py - prim.refY;
-      const Lanes z = clamp(evaluatePlane(prim.depth, dx, dy), Lanes(depthRangeOf(prim).min), Lanes(depthRangeOf(prim).max));
+      const Lanes z = clampToDepthRange(prim, evaluatePlane(prim.depth, dx, dy));
       float* row0 = reinterpret_cast<float*>(depth.texel(x, row));
       float* row1 = reinterpret_cast<float*>(depth.texel(x, row + kRows - 1));
       Lanes values = loadRows(row0, row1);
