@@ -103,8 +103,9 @@ struct DrawContext {
 /// The depth range a primitive's fragments are clamped to.
 inline const DepthRange& depthRangeOf(const RasterPrimitive& p) { return p.draw->depthRanges[p.viewport]; }
 
-/// Fragment depths clamped to the primitive's depth range.
-inline Lanes clampToDepthRange(const RasterPrimitive& p, const Lanes& depth) {
+/// Fragment depths clamped to the primitive's depth range. Always inlined: as a call it takes
+/// and returns its vectors through memory (g++ made it one where no kernel flattens it).
+[[gnu::always_inline]] inline Lanes clampToDepthRange(const RasterPrimitive& p, const Lanes& depth) {
   const DepthRange& range = depthRangeOf(p);
   return clamp(depth, Lanes(range.min), Lanes(range.max));
 }

@@ -15,7 +15,9 @@ inline constexpr int kSubpixelBits = 8;
 inline constexpr int kSubpixelScale = 1 << kSubpixelBits;
 
 /// Maps clip space to window space for one draw, and bounds what may be rasterized.
-struct ViewportTransform {
+// Aligned to 16 bytes (48 in all): at 40 the tiny triangles' frontend ran 4% slower (23.9
+// against 22.9 ms at 2 threads, alternating), with the same code.
+struct alignas(16) ViewportTransform {
   float scaleX, offsetX, scaleY, offsetY;  ///< window = ndc * scale + offset (scaleY < 0: y down)
   float depthScale, depthOffset;
   /// Pixels that may receive fragments: viewport ∩ scissor ∩ target, half-open.
