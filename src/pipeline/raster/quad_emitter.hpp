@@ -84,6 +84,26 @@ class QuadEmitter {
     }
   }
 
+  /// Whether emitQuads may take this primitive's coverage: not when it is deferred to the
+  /// visibility buffer, which records whole 8x8 blocks, nor on a multisampled target.
+  bool takesQuads() const { return owner_ == 0 && samples_ == 1; }
+
+  /// Queues the non-empty quads among the 2x2 quads whose top-left pixel is (x, y), both even,
+  /// from 16 coverage bits in the kernel's lane order (4 * quad + 2 * dy + dx, the quads row by
+  /// row). Only where takesQuads().
+  void emitQuads(std::int32_t x, std::int32_t y, std::uint32_t lanes) {
+    while (lanes) {
+      const int q = std::countr_zero(lanes) >> 2;
+      const std::int32_t qx = x + (q & 1) * 2, qy = y + (q >> 1) * 2;
+      if (writesDepth_) tile_.hiZ.invalidate(qx, qy);
+      batch_.x[batch_.count] = qx;
+      batch_.y[batch_.count] = qy;
+      batch_.coverage[batch_.count] = static_cast<std::uint8_t>((lanes >> (4 * q)) & 15u);
+      lanes &= ~(15u << (4 * q));
+      if (++batch_.count == kQuadsPerBatch) flush();
+    }
+  }
+
   /// Multisampled targets: queues the quads of a block from one coverage mask per sample
   /// plane (planes[s] bit = pixel whose sample s is covered); `pixels` is their union.
   /// Hidden surface removal and Hi-Z are off for multisampled targets (they work per pixel).

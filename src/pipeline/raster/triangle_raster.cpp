@@ -43,6 +43,63 @@ void rasterizeSmallTriangle(const RasterPrimitive& t, std::int32_t minX, std::in
       if (masks[row][column]) emitter.emitBlock(bx0 + column * kBlockSize, by0 + row * kBlockSize, masks[row][column]);
 }
 
+/// Per pixel of four quads (2x2 quads, 4x4 pixels), in the kernel's lane order (lane = 4 *
+/// quad + 2 * dy + dx, quads row by row): its column and row from the top-left pixel, per
+/// vector of lanes.
+struct QuadWindowPattern {
+  static constexpr int kPixels = 16;
+  static_assert(kPixels % kLaneCount == 0 || kLaneCount % kPixels == 0);
+  static constexpr int kVectors = kPixels > kLaneCount ? kPixels / kLaneCount : 1;
+  std::array<LaneInts, kVectors> column, row;
+  LaneInts::mask_type inWindow;  // lanes past the 16 pixels (lanes wider than the window) stay out
+
+  QuadWindowPattern() {
+    for (int v = 0; v < kVectors; ++v) {
+      column[v] = LaneInts([v](int lane) {
+        const int p = (v * kLaneCount + lane) % kPixels;
+        return 2 * ((p >> 2) & 1) + (p & 1);
+      });
+      row[v] = LaneInts([v](int lane) {
+        const int p = (v * kLaneCount + lane) % kPixels;
+        return 2 * (p >> 3) + ((p >> 1) & 1);
+      });
+    }
+    inWindow = LaneInts([](int lane) { return lane; }) < LaneInts(kPixels);
+  }
+};
+
+/// A triangle whose pixels within the tile lie in the four quads at an even corner: their 16
+/// pixels tested at once in 32-bit lanes (the block path's integer edge values, exact while
+/// they fit 32 bits) and handed to the emitter as quads, with no block masks between. Returns
+/// false, having emitted nothing, when the pixels or the edge values do not fit.
+bool rasterizeQuadWindow(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY, std::int32_t maxX,
+                         std::int32_t maxY, QuadEmitter& emitter) {
+  const std::int32_t x0 = minX & ~1, y0 = minY & ~1;
+  if (maxX - x0 >= 4 || maxY - y0 >= 4 || !emitter.takesQuads()) return false;
+  const std::int64_t sx = x0 * kSampleStep + kSampleOffset, sy = y0 * kSampleStep + kSampleOffset;
+  std::int64_t origin[3];
+  for (int e = 0; e < 3; ++e) {
+    origin[e] = t.edgeA[e] * sx + t.edgeB[e] * sy + t.edgeC[e];
+    const std::int64_t reach = (std::abs(std::int64_t{t.edgeA[e]}) + std::abs(std::int64_t{t.edgeB[e]})) * kSampleStep * 3;
+    if (std::abs(origin[e]) + reach >= (std::int64_t{1} << 31)) return false;
+  }
+  static const QuadWindowPattern pattern;
+  const LaneInts c0(minX - x0), c1(maxX - x0), r0(minY - y0), r1(maxY - y0);
+  std::uint32_t lanes = 0;
+  for (int v = 0; v < QuadWindowPattern::kVectors; ++v) {
+    const LaneInts &column = pattern.column[v], &row = pattern.row[v];
+    auto inside = pattern.inWindow && column >= c0 && column <= c1 && row >= r0 && row <= r1;
+    for (int e = 0; e < 3; ++e)
+      inside = inside && (column * static_cast<std::int32_t>(t.edgeA[e] * kSampleStep) +
+                              row * static_cast<std::int32_t>(t.edgeB[e] * kSampleStep) +
+                              static_cast<std::int32_t>(origin[e]) >=
+                          0);
+    lanes |= static_cast<std::uint32_t>(laneBits(inside)) << (v * kLaneCount);
+  }
+  emitter.emitQuads(x0, y0, lanes & 0xFFFFu);
+  return true;
+}
+
 /// Triangles whose bounds span at most this many pixels per axis, and fewer pixels than Hi-Z
 /// asks for (HierarchicalDepth::appliesTo), may take the window path.
 constexpr std::int32_t kWindowSpan = kBlockSize;
@@ -95,6 +152,7 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
   const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
   if (minX > maxX || minY > maxY) return;
   static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
+  if (rasterizeQuadWindow(t, minX, minY, maxX, maxY, emitter)) return;
   if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)
     return rasterizeSmallTriangle(t, minX, minY, maxX, maxY, emitter);
   const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
