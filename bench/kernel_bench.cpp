@@ -333,9 +333,11 @@ void BM_KernelCoverageSmall(benchmark::State& state) {
   const AttachmentSet attachments;
   FragmentCounters counters;
   TileState tile;  // no depth attachment: neither Hi-Z nor hidden surface removal
+  DrawInTile draw;  // the primitives share one draw
+  draw.select(*prims.front().draw, attachments, tile);
   for (auto _ : state) {
     for (const RasterPrimitive& p : prims) {
-      QuadEmitter emitter(p, attachments, counters, tile, 0);
+      QuadEmitter emitter(p, draw, attachments, counters, tile, 0);
       for (int ty = p.minY / kTileSize; ty <= p.maxY / kTileSize; ++ty)
         for (int tx = p.minX / kTileSize; tx <= p.maxX / kTileSize; ++tx)
           rasterizeTriangle(p, Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
@@ -366,11 +368,13 @@ void BM_KernelCoverageLarge(benchmark::State& state) {
   const AttachmentSet attachments;
   FragmentCounters counters;
   TileState tile;
+  DrawInTile draw;
+  draw.select(*prims[0].draw, attachments, tile);
   std::uint64_t before = 0;
   for (auto _ : state) {
     for (int ty = 0; ty * kTileSize < kHeight; ++ty)
       for (int tx = 0; tx * kTileSize < kWidth; ++tx) {
-        QuadEmitter emitter(prims[0], attachments, counters, tile, 0);
+        QuadEmitter emitter(prims[0], draw, attachments, counters, tile, 0);
         rasterizeTriangle(prims[0], Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
       }
     benchmark::DoNotOptimize(counters);

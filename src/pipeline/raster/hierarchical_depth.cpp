@@ -57,17 +57,15 @@ void HierarchicalDepth::begin(const Rect& tile, const Image* depth, bool cleared
   blocks_.assign(static_cast<std::size_t>(blocksX_) * blocksY, initial);
 }
 
-bool HierarchicalDepth::appliesTo(const RasterPrimitive& t) const {
-  if (!depth_ || t.kind != PrimitiveKind::Triangle) return false;
-  const DrawContext& draw = *t.draw;
+bool HierarchicalDepth::appliesTo(const DrawContext& draw) const {
+  if (!depth_) return false;
   // Late-tested shaders may write depth, so their fragments' depth is not the plane's.
   if (draw.kernels->fragmentVisible == nullptr || !draw.state->depth.testEnable) return false;
   switch (draw.state->depth.compareOp) {
     case CompareOp::Less: case CompareOp::LessOrEqual: case CompareOp::Greater: case CompareOp::GreaterOrEqual: break;
     default: return false;
   }
-  const std::int64_t area = std::int64_t(t.maxX - t.minX + 1) * (t.maxY - t.minY + 1);
-  return area >= kBlockSize * kBlockSize;
+  return true;
 }
 
 void HierarchicalDepth::measure(Range& range, std::int32_t x, std::int32_t y) const {

@@ -22,10 +22,16 @@ class HierarchicalDepth {
   void begin(const Rect& tile, const Image* depth, bool cleared = false);
   bool enabled() const { return depth_ != nullptr; }
 
-  /// Whether Hi-Z may reject blocks of this triangle: its draw tests depth early with a
-  /// compare op whose outcome a depth range decides, and it spans at least a block (smaller
-  /// triangles are cheaper to test per quad than to bound).
-  bool appliesTo(const RasterPrimitive& triangle) const;
+  /// Whether Hi-Z may reject blocks of the draw's triangles: it tests depth early with a
+  /// compare op whose outcome a depth range decides. Each triangle's blocks are asked when it
+  /// also spansABlock.
+  bool appliesTo(const DrawContext& draw) const;
+  /// Whether the primitive is a triangle with at least a block's pixels of bounds: smaller
+  /// triangles are cheaper to test per quad than to bound.
+  static bool spansABlock(const RasterPrimitive& primitive) {
+    return primitive.kind == PrimitiveKind::Triangle &&
+           std::int64_t(primitive.maxX - primitive.minX + 1) * (primitive.maxY - primitive.minY + 1) >= 8 * 8;
+  }
   /// Whether no fragment of the triangle in the block at (x, y) can pass the depth test.
   bool rejects(const RasterPrimitive& triangle, std::int32_t x, std::int32_t y);
   /// The block at (x, y) had depth written: its range is recomputed when next needed.

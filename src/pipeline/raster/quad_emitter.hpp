@@ -28,25 +28,46 @@ struct alignas(64) TileState {
   bool hiddenSurfaceRemoval = true;
 };
 
+/// What the backend decides once per draw within a tile rather than for each primitive: a
+/// tile's bin holds runs of one draw's primitives.
+struct DrawInTile {
+  const DrawContext* draw = nullptr;
+  FragmentKernel kernel = nullptr;
+  Image* depth32 = nullptr;  ///< the depth attachment when it is D32F and depth bounds are off
+  bool mayDefer = false;     ///< VisibilityBuffer::mayDefer
+  bool overwrites = false;   ///< VisibilityBuffer::overwrites
+  bool hiZ = false;          ///< HierarchicalDepth::appliesTo
+  bool writesDepth = false;  ///< with Hi-Z on: a written block's range must be measured again
+
+  void select(const DrawContext& d, const AttachmentSet& attachments, const TileState& tile) {
+    draw = &d;
+    kernel = d.kernels->fragment;
+    depth32 = attachments.depth && attachments.depth->format() == Format::D32_FLOAT && !d.state->depthBounds.testEnable
+                  ? attachments.depth
+                  : nullptr;
+    mayDefer = tile.hiddenSurfaceRemoval && VisibilityBuffer::mayDefer(d, attachments);
+    overwrites = VisibilityBuffer::overwrites(d, attachments);
+    hiZ = tile.hiZ.appliesTo(d);
+    writesDepth = tile.hiZ.enabled() && d.state->depth.testEnable && d.state->depth.writeEnable;
+  }
+};
+
 class QuadEmitter {
  public:
-  /// `owner`: the primitive's id in the tile's visibility buffer when it is deferred, else 0.
-  QuadEmitter(const RasterPrimitive& primitive, const AttachmentSet& attachments, FragmentCounters& counters,
-              TileState& tile, std::uint32_t owner)
+  /// `draw`: selected for the primitive's draw; `owner`: the primitive's id in the tile's
+  /// visibility buffer when it is deferred, else 0.
+  QuadEmitter(const RasterPrimitive& primitive, const DrawInTile& draw, const AttachmentSet& attachments,
+              FragmentCounters& counters, TileState& tile, std::uint32_t owner)
       : primitive_(primitive), attachments_(attachments), counters_(counters), tile_(tile), owner_(owner),
-        depth32_(attachments.depth && attachments.depth->format() == Format::D32_FLOAT &&
-                         !primitive.draw->state->depthBounds.testEnable
-                     ? attachments.depth
-                     : nullptr),
+        depth32_(draw.depth32),
         tileRight_(tile.visibility.tile().x + tile.visibility.tile().width),
         tileBottom_(tile.visibility.tile().y + tile.visibility.tile().height),
-        kernel_(primitive.draw->kernels->fragment),
+        kernel_(draw.kernel),
         // A deferred primitive does not ask Hi-Z: its visibility pass tests a block's depth
         // row by row for about what a query costs (a block written since it was last measured
         // adds a 64-texel measurement), so Hi-Z serves the primitives shaded at once.
-        testsHiZ_(owner == 0 && tile.hiZ.appliesTo(primitive)),
-        writesDepth_(tile.hiZ.enabled() && primitive.draw->state->depth.testEnable &&
-                     primitive.draw->state->depth.writeEnable),
+        testsHiZ_(owner == 0 && draw.hiZ && HierarchicalDepth::spansABlock(primitive)),
+        writesDepth_(draw.writesDepth),
         releases_(owner == 0 && !tile.visibility.empty()), samples_(attachments.samples) {}
   ~QuadEmitter() { flush(); }
   QuadEmitter(const QuadEmitter&) = delete;

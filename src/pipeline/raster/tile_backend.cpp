@@ -18,16 +18,18 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, con
   state.hiZ.begin(rect, attachments.samples > 1 ? nullptr : attachments.depth, clear.depth.has_value());
   state.visibility.begin(rect);
 
+  DrawInTile draw;
   bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
+    if (prim.draw != draw.draw) draw.select(*prim.draw, attachments, state);
     FragmentCounters& counters = countersByDraw[prim.draw->drawIndex];
     std::uint32_t owner = 0;
-    if (state.hiddenSurfaceRemoval && VisibilityBuffer::defers(prim, attachments)) {
+    if (draw.mayDefer && VisibilityBuffer::largeEnough(prim)) {
       owner = state.visibility.add(prim, attachments, countersByDraw);
-    } else if (!VisibilityBuffer::overwrites(prim, attachments)) {
+    } else if (!draw.overwrites) {
       // It reads what earlier fragments left (blending, write masks): they must be shaded first.
       state.visibility.resolve(attachments, countersByDraw);
     }
-    QuadEmitter emitter(prim, attachments, counters, state, owner);
+    QuadEmitter emitter(prim, draw, attachments, counters, state, owner);
     switch (prim.kind) {
       case PrimitiveKind::Triangle: rasterizeTriangle(prim, rect, emitter); break;
       case PrimitiveKind::Line: rasterizeLine(prim, rect, emitter); break;

@@ -11,17 +11,6 @@
 
 namespace softgpu::detail {
 
-namespace {
-
-/// Deferring costs a second pass over the primitive's pixels; below this many pixels of
-/// bounds, its fragments are cheaper shaded at once (they still hide deferred ones). 64
-/// rather than 32: the bunny's triangles (bounds of about 20 pixels, 2% of their fragments
-/// hidden later) lost time deferred, while the textured cow's (about 120) and the ogre's
-/// gain as before (1-thread backend, alternating runs: bunny 20.7-22.6 -> 20.1-21.4 ms,
-/// cow 8.7-9.0 -> 8.7-8.9, ogre 16.1-16.7 -> 16.5; 96 made the cow and the ogre slower).
-constexpr std::int64_t kMinDeferredArea = 64;
-}  // namespace
-
 void VisibilityBuffer::begin(const Rect& tile) {
   tile_ = tile;
   stride_ = tile.width + 1;
@@ -43,13 +32,12 @@ void VisibilityBuffer::reserve(int tileSize) {
   firstQuad_.reserve(kMaxRun + 2);
 }
 
-bool VisibilityBuffer::overwrites(const RasterPrimitive& p, const AttachmentSet& attachments) {
-  return p.draw->kernels->overwrittenAttachments >= attachments.colorCount;
+bool VisibilityBuffer::overwrites(const DrawContext& draw, const AttachmentSet& attachments) {
+  return draw.kernels->overwrittenAttachments >= attachments.colorCount;
 }
 
-bool VisibilityBuffer::defers(const RasterPrimitive& p, const AttachmentSet& attachments) {
-  if (p.draw->kernels->fragmentVisible == nullptr || !overwrites(p, attachments)) return false;
-  return std::int64_t(p.maxX - p.minX + 1) * (p.maxY - p.minY + 1) >= kMinDeferredArea;
+bool VisibilityBuffer::mayDefer(const DrawContext& draw, const AttachmentSet& attachments) {
+  return draw.kernels->fragmentVisible != nullptr && overwrites(draw, attachments);
 }
 
 std::uint32_t VisibilityBuffer::add(const RasterPrimitive& primitive, const AttachmentSet& attachments,

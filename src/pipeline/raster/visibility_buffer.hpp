@@ -22,12 +22,24 @@ class VisibilityBuffer {
   bool empty() const { return run_.empty(); }
   const Rect& tile() const { return tile_; }
 
-  /// Whether the primitive may be deferred: its draw tests early, overwrites every
-  /// attachment of the target, and it is large enough for deferral to pay.
-  static bool defers(const RasterPrimitive& primitive, const AttachmentSet& attachments);
-  /// Whether shading the primitive now may leave the run deferred: it overwrites every
-  /// attachment, so deferred fragments it hides need not be shaded first.
-  static bool overwrites(const RasterPrimitive& primitive, const AttachmentSet& attachments);
+  /// Deferring costs a second pass over the primitive's pixels; below this many pixels of
+  /// bounds, its fragments are cheaper shaded at once (they still hide deferred ones). 64
+  /// rather than 32: the bunny's triangles (bounds of about 20 pixels, 2% of their fragments
+  /// hidden later) lost time deferred, while the textured cow's (about 120) and the ogre's
+  /// gain as before (1-thread backend, alternating runs: bunny 20.7-22.6 -> 20.1-21.4 ms,
+  /// cow 8.7-9.0 -> 8.7-8.9, ogre 16.1-16.7 -> 16.5; 96 made the cow and the ogre slower).
+  static constexpr std::int64_t kMinDeferredArea = 64;
+
+  /// Whether the draw's primitives may be deferred: it tests early and overwrites every
+  /// attachment of the target; each one is when it is also largeEnough.
+  static bool mayDefer(const DrawContext& draw, const AttachmentSet& attachments);
+  /// Whether a primitive of a draw that mayDefer is large enough for deferral to pay.
+  static bool largeEnough(const RasterPrimitive& primitive) {
+    return std::int64_t(primitive.maxX - primitive.minX + 1) * (primitive.maxY - primitive.minY + 1) >= kMinDeferredArea;
+  }
+  /// Whether shading the draw's primitives now may leave the run deferred: they overwrite
+  /// every attachment, so deferred fragments they hide need not be shaded first.
+  static bool overwrites(const DrawContext& draw, const AttachmentSet& attachments);
 
   /// Adds a primitive to the run (resolving a full run first); its visible lanes are then
   /// recorded with the owner id returned.
