@@ -86,6 +86,7 @@ struct DrawSetup {
     kernels.vertex = &shadeVertices<BlinnPhong>;
     kernels.fragment = fragment;
     kernels.varyingFloats = kVaryings;
+    kernels.record = recordLayoutOf<BlinnPhong>();
     draw = {&state, &kernels, &shader, 0};
     viewport = makeViewportTransform(state, kWidth, kHeight);
   }
@@ -116,7 +117,7 @@ std::vector<ClipTriangle> smallTriangles(std::size_t count, float size, std::uin
 
 /// Sets up triangles into `prims` (attributes into `attributes`, 3 * kVaryings per primitive);
 /// drops the culled (zero-area) ones.
-void setupAll(const DrawSetup& d, const std::vector<ClipTriangle>& tris, std::vector<RasterPrimitive>& prims,
+void setupAll(const DrawSetup& d, const std::vector<ClipTriangle>& tris, std::vector<FullRecord>& prims,
               std::vector<float>& attributes) {
   prims.resize(tris.size());
   attributes.resize(tris.size() * 3 * kVaryings);
@@ -125,7 +126,7 @@ void setupAll(const DrawSetup& d, const std::vector<ClipTriangle>& tris, std::ve
     const SetupVertex v[3] = {{t.position(0), t.v[0] + 4}, {t.position(1), t.v[1] + 4}, {t.position(2), t.v[2] + 4}};
     if (setupTriangle(v, t.v[0] + 4, d.draw, d.viewport, CullMode::None, FrontFace::CounterClockwise,
                       static_cast<std::uint32_t>(kept), attributes.data() + kept * 3 * kVaryings,
-                      prims[kept]) == SetupResult::Rasterize)
+                      prims[kept].primitive) == SetupResult::Rasterize)
       ++kept;
   }
   prims.resize(kept);
@@ -239,7 +240,8 @@ void BM_KernelSetupTriangle(benchmark::State& state) {
   const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
   const std::vector<WindowTriangle> windows = windowVertices(tris, d.viewport);
   float attributes[3 * kVaryings];
-  RasterPrimitive prim;
+  FullRecord record;  // the draw's records have varying planes
+  RasterPrimitive& prim = record.primitive;
   for (auto _ : state) {
     for (std::size_t i = 0; i < kCount; ++i) {
       const ClipTriangle& t = tris[i];
@@ -250,7 +252,7 @@ void BM_KernelSetupTriangle(benchmark::State& state) {
                                    FrontFace::CounterClockwise, id, attributes, prim)
                    : setupTriangle(v, t.v[0] + 4, d.draw, d.viewport, CullMode::None, FrontFace::CounterClockwise,
                                    id, attributes, prim));
-      benchmark::DoNotOptimize(prim);
+      benchmark::DoNotOptimize(record);
       benchmark::DoNotOptimize(attributes);
     }
   }
@@ -268,7 +270,8 @@ void BM_KernelSetupTriangleBatch(benchmark::State& state) {
   const std::vector<ClipTriangle> tris = smallTriangles(kCount, 12.0f, 3);
   const std::vector<WindowTriangle> windows = windowVertices(tris, d.viewport);
   float attributes[3 * kVaryings];
-  RasterPrimitive prim;
+  FullRecord record;
+  RasterPrimitive& prim = record.primitive;
   TriangleBatch batch;
   TriangleBatchSetup setup;
   for (auto _ : state) {
@@ -279,9 +282,9 @@ void BM_KernelSetupTriangleBatch(benchmark::State& state) {
       for (int t = 0; t < kTriangleBatch; ++t) {
         if (!setup.kept[t]) continue;
         const ClipTriangle& tri = tris[first + t];
-        writeBatchTriangle(setup, t, d.viewport, d.draw, static_cast<std::uint32_t>(first + t), prim);
+        writeBatchTriangle(setup, t, d.viewport, d.draw, static_cast<std::uint32_t>(first + t), attributes, prim);
         writeAttributes(d.draw, tri.v[0] + 4, tri.v[1] + 4, tri.v[2] + 4, tri.v[0] + 4, attributes);
-        benchmark::DoNotOptimize(prim);
+        benchmark::DoNotOptimize(record);
         benchmark::DoNotOptimize(attributes);
       }
     }
@@ -327,16 +330,17 @@ std::uint64_t countQuads(const RasterPrimitive&, const QuadBatch& batch, const A
 /// Small (edges up to 12 pixels) triangles, each rasterized within its 64-pixel tile(s).
 void BM_KernelCoverageSmall(benchmark::State& state) {
   const DrawSetup d(&countQuads);
-  std::vector<RasterPrimitive> prims;
+  std::vector<FullRecord> prims;
   std::vector<float> attributes;
   setupAll(d, smallTriangles(4096, 12.0f, 5), prims, attributes);
   const AttachmentSet attachments;
   FragmentCounters counters;
   TileState tile;  // no depth attachment: neither Hi-Z nor hidden surface removal
   DrawInTile draw;  // the primitives share one draw
-  draw.select(*prims.front().draw, attachments, tile);
+  draw.select(*prims.front().primitive.draw, attachments, tile);
   for (auto _ : state) {
-    for (const RasterPrimitive& p : prims) {
+    for (const FullRecord& record : prims) {
+      const RasterPrimitive& p = record.primitive;
       QuadEmitter emitter(p, draw, attachments, counters, tile, 0);
       for (int ty = p.minY / kTileSize; ty <= p.maxY / kTileSize; ++ty)
         for (int tx = p.minX / kTileSize; tx <= p.maxX / kTileSize; ++tx)
@@ -358,7 +362,7 @@ void BM_KernelCoverageLarge(benchmark::State& state) {
   const vec4 p[3] = {clipFromPixel(0.0f, 0.0f, 0.5f, 1.0f), clipFromPixel(kWidth, 0.0f, 0.5f, 1.0f),
                      clipFromPixel(0.0f, kHeight, 0.5f, 1.0f)};
   for (int i = 0; i < 3; ++i) std::memcpy(t.v[i], &p[i], sizeof p[i]);
-  std::vector<RasterPrimitive> prims;
+  std::vector<FullRecord> prims;
   std::vector<float> attributes;
   setupAll(d, {t}, prims, attributes);
   if (prims.size() != 1) {
@@ -369,13 +373,13 @@ void BM_KernelCoverageLarge(benchmark::State& state) {
   FragmentCounters counters;
   TileState tile;
   DrawInTile draw;
-  draw.select(*prims[0].draw, attachments, tile);
+  draw.select(*prims[0].primitive.draw, attachments, tile);
   std::uint64_t before = 0;
   for (auto _ : state) {
     for (int ty = 0; ty * kTileSize < kHeight; ++ty)
       for (int tx = 0; tx * kTileSize < kWidth; ++tx) {
-        QuadEmitter emitter(prims[0], draw, attachments, counters, tile, 0);
-        rasterizeTriangle(prims[0], Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
+        QuadEmitter emitter(prims[0].primitive, draw, attachments, counters, tile, 0);
+        rasterizeTriangle(prims[0].primitive, Rect{tx * kTileSize, ty * kTileSize, kTileSize, kTileSize}, emitter);
       }
     benchmark::DoNotOptimize(counters);
     if (before == 0) before = counters.fragmentsShaded;
@@ -402,7 +406,7 @@ void BM_KernelFragmentShade(benchmark::State& state) {
     std::memcpy(t.v[i], &p[i], sizeof p[i]);
     std::memcpy(t.v[i] + 4, varyings[i], sizeof varyings[i]);
   }
-  std::vector<RasterPrimitive> prims;
+  std::vector<FullRecord> prims;
   std::vector<float> attributes;
   setupAll(d, {t}, prims, attributes);
   if (prims.size() != 1) {
@@ -426,7 +430,7 @@ void BM_KernelFragmentShade(benchmark::State& state) {
     }
   FragmentCounters counters;
   for (auto _ : state) {
-    for (const QuadBatch& b : batches) shadeQuadBatch<BlinnPhong>(prims[0], b, attachments, counters);
+    for (const QuadBatch& b : batches) shadeQuadBatch<BlinnPhong>(prims[0].primitive, b, attachments, counters);
     benchmark::DoNotOptimize(counters);
     benchmark::ClobberMemory();
   }

@@ -60,6 +60,7 @@ template <Shader S> class Pipeline : public PipelineBase {
       if (!perSample) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
     data->kernels.overwrittenAttachments = detail::overwrittenAttachments(state, detail::shaderColorOutputs<S>());
     data->kernels.varyingFloats = kFloats;
+    data->kernels.record = detail::recordLayoutOf<S>();
     data->kernels.writesViewportIndex = detail::shaderWritesBuiltins<S>();
     for (int k = 0; k < kFloats; ++k) data->kernels.interpolation[k] = detail::interpolationOf<S>(k);
     data->shader = std::make_shared<const S>(shader);

@@ -70,7 +70,8 @@ void expectSamePlane(const ScreenGradient& a, const ScreenGradient& b, const cha
   expectSameBits(a.b, b.b, field);
 }
 
-void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& single) {
+void expectSameRecord(const FullRecord& batchedRecord, const FullRecord& singleRecord) {
+  const RasterPrimitive &batched = batchedRecord.primitive, &single = singleRecord.primitive;
   EXPECT_EQ(batched.kind, single.kind);
   EXPECT_EQ(batched.frontFacing, single.frontFacing);
   EXPECT_EQ(batched.primitiveId, single.primitiveId);
@@ -86,10 +87,10 @@ void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& sin
   EXPECT_EQ(batched.maxY, single.maxY);
   expectSameBits(batched.refX, single.refX, "refX");
   expectSameBits(batched.refY, single.refY, "refY");
-  expectSamePlane(batched.linearB1, single.linearB1, "linearB1");
-  expectSamePlane(batched.linearB2, single.linearB2, "linearB2");
-  expectSamePlane(batched.perspB1, single.perspB1, "perspB1");
-  expectSamePlane(batched.perspB2, single.perspB2, "perspB2");
+  expectSamePlane(batchedRecord.linear.linearB1, singleRecord.linear.linearB1, "linearB1");
+  expectSamePlane(batchedRecord.linear.linearB2, singleRecord.linear.linearB2, "linearB2");
+  expectSamePlane(batchedRecord.varyings.perspB1, singleRecord.varyings.perspB1, "perspB1");
+  expectSamePlane(batchedRecord.varyings.perspB2, singleRecord.varyings.perspB2, "perspB2");
   expectSamePlane(batched.invW, single.invW, "invW");
   expectSamePlane(batched.depth, single.depth, "depth");
   EXPECT_EQ(batched.viewport, single.viewport);
@@ -98,6 +99,7 @@ void expectSameRecord(const RasterPrimitive& batched, const RasterPrimitive& sin
 TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
   PipelineState state;
   PipelineKernels kernels;
+  kernels.record = {true, true};  // records with every part, so that all planes are compared
   DrawContext draw;
   draw.state = &state;
   draw.kernels = &kernels;
@@ -121,17 +123,17 @@ TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
           const SetupVertex v[3] = {{{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
                                     {{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
                                     {{0.0f, 0.0f, 0.0f, 1.0f}, nullptr}};
-          RasterPrimitive single;
+          FullRecord single;
           const std::uint32_t id = static_cast<std::uint32_t>(round * kTriangleBatch + t);
-          const SetupResult result = setupTriangle(v, w[t], nullptr, draw, vp, cull, frontFace, id, nullptr, single);
+          const SetupResult result = setupTriangle(v, w[t], nullptr, draw, vp, cull, frontFace, id, nullptr, single.primitive);
           ASSERT_EQ(setup.kept[t], result == SetupResult::Rasterize) << "round " << round << " lane " << t;
           if (!setup.kept[t]) {
             ++culled;
             continue;
           }
           ++kept;
-          RasterPrimitive batched;
-          writeBatchTriangle(setup, t, vp, draw, id, batched);
+          FullRecord batched;
+          writeBatchTriangle(setup, t, vp, draw, id, nullptr, batched.primitive);
           SCOPED_TRACE(testing::Message() << "round " << round << " lane " << t);
           expectSameRecord(batched, single);
         }

@@ -70,6 +70,7 @@ struct PipelineKernels {
   /// the shader with a full write mask): hidden surface removal needs all of the target's.
   int overwrittenAttachments = 0;
   int varyingFloats = 0;
+  RecordLayout record;  ///< the parts of the draw's setup records (recordLayoutOf)
   bool writesViewportIndex = false;  ///< the shaded records hold a viewport index
   std::array<Interpolation, kMaxVaryingFloats> interpolation{};
 };

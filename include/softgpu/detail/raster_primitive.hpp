@@ -4,7 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <new>
 
 #include "softgpu/pipeline_state.hpp"
 
@@ -27,6 +29,30 @@ struct ScreenGradient {
 
 enum class PrimitiveKind : std::uint8_t { Triangle, Line, Point };
 
+/// The perspective-correct interpolation of a draw with varyings, stored right after each of
+/// its records (RasterPrimitive::varyingPlanes). With perspective barycentrics b_i = perspB_i * w
+/// and w = 1 / invW, a varying is attributes[k] + b1 * attributes[N + k] + b2 * attributes[2N + k]
+/// (the value at vertex 0 and the differences to vertices 1 and 2). Flat varyings have zero
+/// differences.
+struct VaryingPlanes {
+  const float* attributes = nullptr;  ///< 3 * N floats, N = the draw's varying count
+  ScreenGradient perspB1, perspB2;
+};
+
+/// The screen-linear barycentrics that noperspective varyings use instead of perspB_i, after
+/// VaryingPlanes in the records of draws with such varyings (RasterPrimitive::linearPlanes).
+struct LinearPlanes {
+  ScreenGradient linearB1, linearB2;
+};
+
+/// Which parts follow a draw's records: a record holds only what its draw's kernel reads
+/// (the backend reads records at memory speed; a draw without varyings, such as a depth or
+/// an unlit pass, needs no interpolation planes).
+struct RecordLayout {
+  bool varyings = false;  ///< VaryingPlanes follow
+  bool linear = false;    ///< LinearPlanes follow those (only with varyings)
+};
+
 struct RasterPrimitive {
   PrimitiveKind kind = PrimitiveKind::Triangle;
   bool frontFacing = true;
@@ -34,16 +60,11 @@ struct RasterPrimitive {
   std::uint32_t primitiveId = 0;
   const DrawContext* draw = nullptr;
 
-  // Interpolation. With perspective barycentrics b_i = perspB_i * w and w = 1 / invW, a
-  // varying is attributes[k] + b1 * attributes[N + k] + b2 * attributes[2N + k]
-  // (the value at vertex 0 and the differences to vertices 1 and 2). noperspective varyings
-  // use the screen-linear barycentrics linearB_i instead. Flat varyings have zero differences.
+  // Planes of window position relative to the reference point (refX, refY); the varyings'
+  // follow the record (VaryingPlanes).
   float refX = 0.0f, refY = 0.0f;
-  ScreenGradient perspB1, perspB2;
   ScreenPlane invW;
-  ScreenGradient linearB1, linearB2;
   ScreenPlane depth;
-  const float* attributes = nullptr;       ///< 3 * N floats, N = the draw's varying count
 
   /// Pixels that may be covered, inclusive, already clipped to the scissor and target: 16 bits
   /// hold any target's (Image::kMaxDimension); users widen them before arithmetic.
@@ -61,7 +82,47 @@ struct RasterPrimitive {
     /// per pixel column (x-major) or row (y-major).
     float lineEnds[4];
   };
+
+  /// The parts after the record, which only a record of a draw whose RecordLayout has them
+  /// may ask for (the kernels know from their shader's varyings, setup from the layout).
+  VaryingPlanes& varyingPlanes() { return *std::launder(reinterpret_cast<VaryingPlanes*>(tail())); }
+  const VaryingPlanes& varyingPlanes() const { return const_cast<RasterPrimitive*>(this)->varyingPlanes(); }
+  LinearPlanes& linearPlanes() { return *std::launder(reinterpret_cast<LinearPlanes*>(tail() + sizeof(VaryingPlanes))); }
+  const LinearPlanes& linearPlanes() const { return const_cast<RasterPrimitive*>(this)->linearPlanes(); }
+
+ private:
+  std::byte* tail() { return reinterpret_cast<std::byte*>(this) + sizeof(RasterPrimitive); }
 };
+
+static_assert(sizeof(RasterPrimitive) % alignof(VaryingPlanes) == 0 && sizeof(VaryingPlanes) % alignof(LinearPlanes) == 0,
+              "the parts after a record must be aligned where they follow it");
+
+/// Bytes of one record of a draw with this layout, its parts included.
+constexpr std::size_t recordBytes(RecordLayout layout) {
+  return sizeof(RasterPrimitive) + (layout.varyings ? sizeof(VaryingPlanes) : 0) +
+         (layout.linear ? sizeof(LinearPlanes) : 0);
+}
+
+/// Creates a record with the layout's parts in `storage` (recordBytes(layout) bytes, aligned
+/// for RasterPrimitive).
+inline RasterPrimitive* createRecord(void* storage, RecordLayout layout) {
+  auto* record = new (storage) RasterPrimitive;
+  if (layout.varyings) new (&record->varyingPlanes()) VaryingPlanes;
+  if (layout.linear) new (&record->linearPlanes()) LinearPlanes;
+  return record;
+}
+
+/// A record with every part, for records kept in arrays or on the stack (tests, benchmarks):
+/// the parts lie where RasterPrimitive::varyingPlanes and linearPlanes look for them.
+struct FullRecord {
+  RasterPrimitive primitive;
+  VaryingPlanes varyings;
+  LinearPlanes linear;
+};
+static_assert(offsetof(FullRecord, varyings) == sizeof(RasterPrimitive) &&
+              offsetof(FullRecord, linear) == sizeof(RasterPrimitive) + sizeof(VaryingPlanes) &&
+              sizeof(FullRecord) == recordBytes({true, true}));
+
 /// A primitive's pixel bounds within a tile, inclusive, widened to 32 bits (empty: min > max).
 struct TileBounds {
   std::int32_t minX, minY, maxX, maxY;
@@ -73,6 +134,6 @@ inline TileBounds boundsInTile(const RasterPrimitive& p, const Rect& tile) {
 
 // Each record is written by the frontend and read back by the backend once per binned primitive:
 // its size is frame time (docs/performance.md), so it should only grow on purpose.
-static_assert(sizeof(RasterPrimitive) == 144, "RasterPrimitive changed size");
+static_assert(sizeof(RasterPrimitive) == 104, "RasterPrimitive changed size");
 
 }  // namespace softgpu::detail

@@ -21,28 +21,34 @@ inline Lanes evaluateGradient(const ScreenGradient& g, const Lanes& dx, const La
   return g.a * dx + g.b * dy + 0.0f;
 }
 
+/// The parts of a setup record that shader S's kernels read: the varying planes when it has
+/// varyings, the linear ones when one of them is noperspective.
+template <class S> constexpr RecordLayout recordLayoutOf() {
+  constexpr int kFloats = varyingFloatCount<S>();
+  bool linear = false;
+  for (int k = 0; k < kFloats; ++k) linear |= interpolationOf<S>(k) == Interpolation::NoPerspective;
+  return {kFloats > 0, linear};
+}
+
 /// Fills `varyings` at positions (refX + dx, refY + dy); invW is the invW plane there.
 template <class S, class VaryingsF>
 void interpolateVaryings(const RasterPrimitive& prim, const Lanes& dx, const Lanes& dy, const Lanes& invW,
                          VaryingsF& varyings) {
   constexpr int kFloats = varyingFloatCount<S>();
   if constexpr (kFloats > 0) {
+    const VaryingPlanes& planes = prim.varyingPlanes();
     const Lanes w = 1.0f / invW;
-    const Lanes b1 = evaluateGradient(prim.perspB1, dx, dy) * w;
-    const Lanes b2 = evaluateGradient(prim.perspB2, dx, dy) * w;
+    const Lanes b1 = evaluateGradient(planes.perspB1, dx, dy) * w;
+    const Lanes b2 = evaluateGradient(planes.perspB2, dx, dy) * w;
     Lanes l1 = b1, l2 = b2;
-    constexpr bool kAnyLinear = [] {
-      for (int k = 0; k < kFloats; ++k)
-        if (interpolationOf<S>(k) == Interpolation::NoPerspective) return true;
-      return false;
-    }();
-    if constexpr (kAnyLinear) {
-      l1 = evaluateGradient(prim.linearB1, dx, dy);
-      l2 = evaluateGradient(prim.linearB2, dx, dy);
+    if constexpr (recordLayoutOf<S>().linear) {
+      const LinearPlanes& linear = prim.linearPlanes();
+      l1 = evaluateGradient(linear.linearB1, dx, dy);
+      l2 = evaluateGradient(linear.linearB2, dx, dy);
     }
     static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
     Lanes* v = reinterpret_cast<Lanes*>(&varyings);
-    const float* a = prim.attributes;
+    const float* a = planes.attributes;
     [&]<int... K>(std::integer_sequence<int, K...>) {
       ((v[K] = interpolationOf<S>(K) == Interpolation::NoPerspective
                    ? a[K] + l1 * a[kFloats + K] + l2 * a[2 * kFloats + K]

@@ -132,9 +132,10 @@ constexpr std::uint32_t kPrefetchTriangles = 8;
   __builtin_prefetch(prep + slot);
 }
 
-/// What one binned primitive takes of its chunk's arena: its record and 3 x N attributes.
-std::size_t primitiveRecordBytes(int varyingFloats) {
-  return sizeof(RasterPrimitive) + 3 * sizeof(float) * static_cast<std::size_t>(varyingFloats);
+/// What one binned primitive takes of its chunk's arena: its record with the parts its draw's
+/// layout has, and 3 x N attributes.
+std::size_t primitiveRecordBytes(const PipelineKernels& kernels) {
+  return recordBytes(kernels.record) + 3 * sizeof(float) * static_cast<std::size_t>(kernels.varyingFloats);
 }
 
 /// Bytes past the next record that setup prefetches for writing (FrameArena::prefetchForWrite):
@@ -146,8 +147,8 @@ class PrimitiveProcessor {
  public:
   PrimitiveProcessor(const DrawInput& in, const ViewportSet& viewports, const FrontendTarget& target, int chunk)
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
-        chunk_(chunk), floats_(in.draw->kernels->varyingFloats),
-        recordBytes_(primitiveRecordBytes(floats_)),
+        chunk_(chunk), floats_(in.draw->kernels->varyingFloats), layout_(in.draw->kernels->record),
+        recordBytes_(primitiveRecordBytes(*in.draw->kernels)),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports),
         setsUpInBatches_(state_.multisample.rasterizationSamples == 1 && !state_.depthBias.enable) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
@@ -276,12 +277,11 @@ class PrimitiveProcessor {
         continue;
       }
       RasterPrimitive* prim = beginPrimitive();
-      writeBatchTriangle(setup, t, vp, draw_, batched_[t].id, *prim);
+      writeBatchTriangle(setup, t, vp, draw_, batched_[t].id, attributes_, *prim);
       if (floats_ > 0) {
         const float* const* v = batched_[t].vertices;
         writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
       }
-      prim->attributes = attributes_;
       ++stats_.primitivesRasterized;
       bins_.insert(chunk_, prim);
     }
@@ -349,8 +349,7 @@ class PrimitiveProcessor {
   bool wideSegment(std::uint32_t id, const SetupVertex (&v)[2], const float* flatSource, const ViewportTransform& vp,
                    bool frontFacing) {
     const FrameArena::Mark mark = arena_.mark();
-    RasterPrimitive* prims = arena_.allocate<RasterPrimitive>(2);
-    for (int k = 0; k < 2; ++k) new (prims + k) RasterPrimitive;
+    RasterPrimitive* const prims[2] = {allocateRecord(), allocateRecord()};
     float* attributes = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
     const int kept = setupWideLine(v, flatSource, draw_, vp, state_.lineWidth, id, attributes, prims);
     if (kept == 0) {
@@ -359,8 +358,8 @@ class PrimitiveProcessor {
     }
     ++stats_.primitivesRasterized;
     for (int k = 0; k < kept; ++k) {
-      prims[k].frontFacing = frontFacing;
-      bins_.insert(chunk_, &prims[k]);
+      prims[k]->frontFacing = frontFacing;
+      bins_.insert(chunk_, prims[k]);
     }
     return true;
   }
@@ -378,9 +377,13 @@ class PrimitiveProcessor {
   RasterPrimitive* beginPrimitive() {
     arena_.prefetchForWrite(kRecordWritePrefetch, recordBytes_);
     mark_ = arena_.mark();
-    RasterPrimitive* prim = new (arena_.allocate<RasterPrimitive>()) RasterPrimitive;
+    RasterPrimitive* prim = allocateRecord();
     attributes_ = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
     return prim;
+  }
+
+  RasterPrimitive* allocateRecord() {
+    return createRecord(arena_.allocateBytes(recordBytes(layout_), alignof(RasterPrimitive)), layout_);
   }
 
   /// Bins a primitive that setup kept, or frees it; returns whether it was kept.
@@ -410,6 +413,7 @@ class PrimitiveProcessor {
   // an array of all chunks would make threads write neighbouring entries of one cache line.
   PipelineStatistics stats_;
   int floats_;
+  RecordLayout layout_;      ///< the parts of the draw's records
   std::size_t recordBytes_;  ///< a record and its attributes
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
@@ -468,7 +472,7 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
   const std::uint32_t perChunk = primitivesPerChunk(groupPrimitives, target.pool.size());
   const int chunksPerGroup = static_cast<int>((groupPrimitives + perChunk - 1) / perChunk);
   PipelineStatistics* chunkStats = mainArena.allocate<PipelineStatistics>(std::max(chunksPerGroup, 1));
-  const std::uint64_t recordBytes = primitiveRecordBytes(in.draw->kernels->varyingFloats);
+  const std::uint64_t recordBytes = primitiveRecordBytes(*in.draw->kernels);
 
   // Triangles of viewport 0 prepare their vertices once (with viewport indices written by the
   // shader, each triangle's viewport is known only at assembly).

@@ -146,20 +146,18 @@ bool setupTriangleCoverage(const WindowVertex (&w)[3], std::int64_t area, const 
 
 /// Interpolation planes of a line from window endpoints w0 to w1 (not coincident): the
 /// parameter t = ((p - p0) . d) / |d|^2 along the segment (Vulkan "Basic Line
-/// Segment Rasterization") is linear in window space.
+/// Segment Rasterization") is linear in window space. `out.draw` is set.
 void setupLineInterpolation(const WindowVertex& w0, const WindowVertex& w1, const ViewportTransform& vp,
-                            RasterPrimitive& out) {
+                            const float* attributes, RasterPrimitive& out) {
   const double x0 = static_cast<double>(w0.x) / kSubpixelScale, y0 = static_cast<double>(w0.y) / kSubpixelScale;
   const double x1 = static_cast<double>(w1.x) / kSubpixelScale, y1 = static_cast<double>(w1.y) / kSubpixelScale;
   const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
   const double ta = dx / len2, tb = dy / len2;
   out.refX = static_cast<float>(x0);
   out.refY = static_cast<float>(y0);
-  out.linearB1 = {static_cast<float>(ta), static_cast<float>(tb)};
-  out.linearB2 = {};
   const double q0 = w0.invW, q1 = w1.invW;
-  out.perspB1 = {static_cast<float>(ta * q1), static_cast<float>(tb * q1)};
-  out.perspB2 = {};
+  storeVaryingPlanes(out, attributes, {static_cast<float>(ta * q1), static_cast<float>(tb * q1)}, {},
+                     {static_cast<float>(ta), static_cast<float>(tb)}, {});
   out.invW = {static_cast<float>(ta * (q1 - q0)), static_cast<float>(tb * (q1 - q0)), static_cast<float>(q0)};
   out.depth = {static_cast<float>(ta * (w1.z - w0.z)), static_cast<float>(tb * (w1.z - w0.z)), w0.z};
   out.viewport = vp.index;
@@ -214,11 +212,10 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3],
   const double l2a = static_cast<double>(w[0].y - w[1].y) * inv, l2b = static_cast<double>(w[1].x - w[0].x) * inv;
   out.refX = static_cast<float>(static_cast<double>(w[0].x) / kSubpixelScale);
   out.refY = static_cast<float>(static_cast<double>(w[0].y) / kSubpixelScale);
-  out.linearB1 = {static_cast<float>(l1a), static_cast<float>(l1b)};
-  out.linearB2 = {static_cast<float>(l2a), static_cast<float>(l2b)};
   const double q0 = w[0].invW, q1 = w[1].invW, q2 = w[2].invW;
-  out.perspB1 = {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1)};
-  out.perspB2 = {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2)};
+  storeVaryingPlanes(out, attributeStorage, {static_cast<float>(l1a * q1), static_cast<float>(l1b * q1)},
+                     {static_cast<float>(l2a * q2), static_cast<float>(l2b * q2)},
+                     {static_cast<float>(l1a), static_cast<float>(l1b)}, {static_cast<float>(l2a), static_cast<float>(l2b)});
   // The sums of two products as one fused multiply-add each, spelled out: left to the
   // compiler's contraction, the batched setup (triangle_batch_setup.cpp) could round differently.
   out.invW = {static_cast<float>(std::fma(l1a, q1 - q0, l2a * (q2 - q0))),
@@ -233,7 +230,6 @@ SetupResult setupTriangle(const SetupVertex (&v)[3], const WindowVertex (&w)[3],
   out.depth = {static_cast<float>(dzdx), static_cast<float>(dzdy), static_cast<float>(biasedZ0)};
   out.viewport = vp.index;
   writeAttributes(draw, v[0].varyings, v[1].varyings, v[2].varyings, flatSource, attributeStorage);
-  out.attributes = attributeStorage;
   return SetupResult::Rasterize;
 }
 
@@ -257,15 +253,14 @@ SetupResult setupLine(const SetupVertex (&v)[2], const float* flatSource, const 
             static_cast<std::int32_t>(std::floor(std::min(y0, y1))),
             static_cast<std::int32_t>(std::floor(std::max(y0, y1))), vp);
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
-  setupLineInterpolation(w[0], w[1], vp, out);
+  setupLineInterpolation(w[0], w[1], vp, attributeStorage, out);
   writeAttributes(draw, v[0].varyings, v[1].varyings, nullptr, flatSource, attributeStorage);
-  out.attributes = attributeStorage;
   return SetupResult::Rasterize;
 }
 
 int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const DrawContext& draw,
                   const ViewportTransform& vp, float width, std::uint32_t primitiveId, float* attributeStorage,
-                  RasterPrimitive* out) {
+                  RasterPrimitive* const (&out)[2]) {
   const WindowVertex w[2] = {toWindow(v[0].position, vp), toWindow(v[1].position, vp)};
   const std::int64_t dx = w[1].x - w[0].x, dy = w[1].y - w[0].y;
   if (dx == 0 && dy == 0) return 0;
@@ -283,14 +278,13 @@ int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const Draw
   int kept = 0;
   for (const auto& t : halves) {
     const std::int64_t area = (t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[2].x - t[0].x) * (t[1].y - t[0].y);
-    RasterPrimitive& p = out[kept];
+    RasterPrimitive& p = *out[kept];
     if (area == 0 || !setupTriangleCoverage(t, area, vp, draw.state->multisample.rasterizationSamples > 1, p)) continue;
     p.kind = PrimitiveKind::Triangle;
     p.frontFacing = true;
     p.primitiveId = primitiveId;
     p.draw = &draw;
-    setupLineInterpolation(w[0], w[1], vp, p);
-    p.attributes = attributeStorage;
+    setupLineInterpolation(w[0], w[1], vp, attributeStorage, p);
     ++kept;
   }
   if (kept > 0) writeAttributes(draw, v[0].varyings, v[1].varyings, nullptr, flatSource, attributeStorage);
@@ -314,12 +308,11 @@ SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const Draw
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupResult::Culled;
   out.refX = static_cast<float>(static_cast<double>(w.x) / kSubpixelScale);
   out.refY = static_cast<float>(static_cast<double>(w.y) / kSubpixelScale);
-  out.linearB1 = out.linearB2 = out.perspB1 = out.perspB2 = {};
+  storeVaryingPlanes(out, attributeStorage, {}, {}, {}, {});
   out.invW = {0.0f, 0.0f, w.invW};
   out.depth = {0.0f, 0.0f, w.z};
   out.viewport = vp.index;
   writeAttributes(draw, v.varyings, nullptr, nullptr, flatSource, attributeStorage);
-  out.attributes = attributeStorage;
   return SetupResult::Rasterize;
 }
 

@@ -45,6 +45,16 @@ struct SetupVertex {
 
 enum class SetupResult { Rasterize, Culled };
 
+/// Stores a primitive's varying planes in the parts its draw's records have (RecordLayout):
+/// none, the perspective planes with the attributes, or those and the linear planes.
+inline void storeVaryingPlanes(RasterPrimitive& out, const float* attributes, ScreenGradient perspB1,
+                               ScreenGradient perspB2, ScreenGradient linearB1, ScreenGradient linearB2) {
+  const RecordLayout layout = out.draw->kernels->record;
+  if (!layout.varyings) return;
+  out.varyingPlanes() = {attributes, perspB1, perspB2};
+  if (layout.linear) out.linearPlanes() = {linearB1, linearB2};
+}
+
 /// Attribute storage: value at vertex 0, then the differences to vertices 1 and 2 (v1, v2
 /// may be null: zero differences), with flat components taken from the provoking vertex
 /// (`flatSource`) and their differences zero.
@@ -85,11 +95,12 @@ SetupResult setupPoint(const SetupVertex& v, const float* flatSource, const Draw
 /// Lines", strictLines false): the parallelogram whose two ends are segments of length
 /// `width` along the minor axis, centered on the snapped endpoints (offsets rounded to 1/256
 /// px), rasterized as two triangles by the triangle rules. Varyings, depth and 1/w follow
-/// the line's parameter as in setupLine. Writes up to two triangles to out[0], out[1] and their shared
-/// attributes to attributeStorage; returns how many to bin (0 when nothing is covered).
+/// the line's parameter as in setupLine. Writes up to two triangles to *out[0], *out[1] (records
+/// of the draw's layout) and their shared attributes to attributeStorage; returns how many to
+/// bin (0 when nothing is covered).
 int setupWideLine(const SetupVertex (&v)[2], const float* flatSource, const DrawContext& draw,
                   const ViewportTransform& vp, float width, std::uint32_t primitiveId, float* attributeStorage,
-                  RasterPrimitive* out);
+                  RasterPrimitive* const (&out)[2]);
 
 /// Facing of a polygon (a triangle, or the polygon clipping made of it) from the sign of its
 /// area over the snapped window vertices, as setupTriangle decides it for fill mode (Vulkan

@@ -61,10 +61,11 @@ struct TriangleBatchSetup {
 void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
                         TriangleBatchSetup& out);
 
-/// Writes triangle `lane` of a kept setup into `out`, as setupTriangle would (its attributes
-/// are the caller's). Inline: it runs once per binned triangle.
-inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp, const DrawContext& draw,
-                        std::uint32_t primitiveId, RasterPrimitive& out) {
+/// Writes triangle `lane` of a kept setup into `out`, as setupTriangle would, with `attributes`
+/// (which the caller fills). Inline: it runs once per binned triangle.
+inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
+                               const DrawContext& draw, std::uint32_t primitiveId, const float* attributes,
+                               RasterPrimitive& out) {
   out.kind = PrimitiveKind::Triangle;
   out.frontFacing = setup.frontFacing[lane];
   out.primitiveId = primitiveId;
@@ -81,10 +82,9 @@ inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const 
   out.maxY = static_cast<std::int16_t>(setup.maxY[lane]);
   out.refX = setup.refX[lane];
   out.refY = setup.refY[lane];
-  out.linearB1 = {setup.linear[0][lane], setup.linear[1][lane]};
-  out.linearB2 = {setup.linear[2][lane], setup.linear[3][lane]};
-  out.perspB1 = {setup.persp[0][lane], setup.persp[1][lane]};
-  out.perspB2 = {setup.persp[2][lane], setup.persp[3][lane]};
+  storeVaryingPlanes(out, attributes, {setup.persp[0][lane], setup.persp[1][lane]},
+                     {setup.persp[2][lane], setup.persp[3][lane]}, {setup.linear[0][lane], setup.linear[1][lane]},
+                     {setup.linear[2][lane], setup.linear[3][lane]});
   out.invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]};
   out.depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]};
   out.viewport = vp.index;

@@ -62,8 +62,9 @@ class TileBins {
  private:
   using Bin = std::vector<const RasterPrimitive*>;
   static constexpr int kPrefetchDistance = 4;
-  /// Bytes prefetched per primitive: the record and the start of its attribute array.
-  static constexpr int kPrefetchBytes = static_cast<int>(sizeof(RasterPrimitive)) + 64;
+  /// Bytes prefetched per primitive: the record with its varying planes and the start of its
+  /// attribute array (a record without varyings has less; what follows is the next record).
+  static constexpr int kPrefetchBytes = static_cast<int>(sizeof(RasterPrimitive) + sizeof(VaryingPlanes)) + 64;
 
   /// Walks a tile's bins across chunks, in submission order.
   struct BinCursor {
