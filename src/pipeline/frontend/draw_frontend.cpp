@@ -350,7 +350,7 @@ class PrimitiveProcessor {
                    bool frontFacing) {
     const FrameArena::Mark mark = arena_.mark();
     RasterPrimitive* const prims[2] = {allocateRecord(), allocateRecord()};
-    float* attributes = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
+    float* attributes = allocateAttributes();
     const int kept = setupWideLine(v, flatSource, draw_, vp, state_.lineWidth, id, attributes, prims);
     if (kept == 0) {
       arena_.rollback(mark);
@@ -378,8 +378,14 @@ class PrimitiveProcessor {
     arena_.prefetchForWrite(kRecordWritePrefetch, recordBytes_);
     mark_ = arena_.mark();
     RasterPrimitive* prim = allocateRecord();
-    attributes_ = arena_.allocate<float>(3 * static_cast<std::size_t>(floats_));
+    attributes_ = allocateAttributes();
     return prim;
+  }
+
+  /// A primitive's 3 x N attributes; none for a draw without varyings (the arena would give
+  /// it a byte, and the next record would be aligned past it).
+  float* allocateAttributes() {
+    return floats_ > 0 ? arena_.allocate<float>(3 * static_cast<std::size_t>(floats_)) : nullptr;
   }
 
   RasterPrimitive* allocateRecord() {
