@@ -5,7 +5,9 @@
 // noperspective varyings equal the screen-linear interpolation and perspective ones the
 // 1/w-weighted one, on the snapped triangle; per-component qualifiers; flat varyings take the
 // provoking (first) vertex's value for lists, strips and fans (and lines), even when that
-// vertex is clipped away; fragCoord is (pixel center, window depth, 1 / w_clip).
+// vertex is clipped away; fragCoord is (pixel center, window depth, 1 / w_clip); draws whose
+// setup records carry different planes (none, perspective, and noperspective ones) share
+// tiles in one pass and each keeps its own.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -393,6 +395,70 @@ TEST(PipelineInterpolation, FragCoordIsPixelCenterWindowDepthAndInverseW) {
     EXPECT_NEAR(c.z, t, 1e-6) << "line depth at column " << x;
     EXPECT_NEAR(c.w, 1.0 + t * (0.5 - 1.0), 1e-6) << "line 1/w at column " << x;
   }
+}
+
+// --- draws with differently laid out records in one pass ----------------------------------
+
+/// Rows of 5-pixel cells over 3x3 tiles, two triangles a cell at clip w from 1 to 3, drawn in
+/// one pass by three pipelines in turn, a draw per row each: one without varyings (IdShader),
+/// one with perspective varyings (AttributeShader), one with noperspective ones too
+/// (MixedShader). Their setup records differ in size (RecordLayout) and meet in every tile's
+/// bin in runs of one draw; every pixel must be what its own pipeline's draws give alone.
+TEST(PipelineInterpolation, DrawsWithDifferentRecordLayoutsShareTilesAndKeepTheirOwnVaryings) {
+  constexpr int kSize = 150, kCell = 5, kCells = kSize / kCell;
+  std::vector<Vertex> rows[3][kCells];
+  for (int cy = 0; cy < kCells; ++cy)
+    for (int cx = 0; cx < kCells; ++cx) {
+      const auto corner = [&](int dx, int dy) {
+        const double x = (cx + dx) * kCell, y = (cy + dy) * kCell;
+        const double w = 1.0 + 2.0 * (x + 2.0 * y) / (3.0 * kSize);
+        return Vertex{windowToClip(x, y, kSize, kSize, 0.5, w),
+                      vec4{float(0.1 + x / kSize), float(0.1 + y / kSize), float(0.2 + (x + y) / (4.0 * kSize)), 0.75f}};
+      };
+      const Vertex c[4] = {corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)};
+      const int draw = (cx + cy) % 3;
+      for (const int i : {0, 1, 2}) rows[draw][cy].push_back(c[i]);
+      for (const int i : {0, 2, 3}) rows[(draw + 1) % 3][cy].push_back(c[i]);
+    }
+  Device& device = sharedDevice();
+  PipelineState state = standardState();
+  state.vertexLayout = standardLayout();
+  const Pipeline<IdShader> none = device.createPipeline<IdShader>(state, IdShader{.tag = 2.0f});
+  const Pipeline<AttributeShader> perspective = device.createPipeline<AttributeShader>(state, AttributeShader{});
+  const Pipeline<MixedShader> linear = device.createPipeline<MixedShader>(state, MixedShader{});
+  std::vector<Buffer> buffers[3];
+  for (int d = 0; d < 3; ++d)
+    for (const std::vector<Vertex>& row : rows[d]) buffers[d].push_back(Buffer::fromVector(row));
+  // Draws of the pipelines in `which`, row by row.
+  const auto render = [&](std::initializer_list<int> which) {
+    return runPass(device, TargetSpec::sized(kSize, kSize), [&](CommandBuffer& cb) {
+      for (int row = 0; row < kCells; ++row)
+        for (const int d : which) {
+          if (d == 0) cb.bindPipeline(none);
+          if (d == 1) cb.bindPipeline(perspective);
+          if (d == 2) cb.bindPipeline(linear);
+          cb.bindVertexBuffer(0, buffers[d][row]);
+          cb.draw(static_cast<std::uint32_t>(rows[d][row].size()));
+        }
+    });
+  };
+  const Frame together = render({0, 1, 2});
+  const Frame alone[3] = {render({0}), render({1}), render({2})};
+  const vec4 background{0, 0, 0, 0};
+  int drawn[3] = {0, 0, 0};
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      int owner = -1;
+      for (int d = 0; d < 3; ++d)
+        if (alone[d].at(x, y) != background) {
+          ASSERT_EQ(owner, -1) << "two draws cover pixel " << x << "," << y;
+          owner = d;
+        }
+      ASSERT_NE(owner, -1) << "no draw covers pixel " << x << "," << y;
+      ++drawn[owner];
+      ASSERT_EQ(together.at(x, y), alone[owner].at(x, y)) << "pixel " << x << "," << y << " of draw " << owner;
+    }
+  for (int d = 0; d < 3; ++d) EXPECT_GT(drawn[d], kSize * kSize / 4) << "draw " << d;
 }
 
 }  // namespace
