@@ -2,7 +2,8 @@
 // (see RasterPrimitive::edgeC), over 8x8 blocks: a block all outside one edge is skipped, a
 // block inside all three edges is accepted whole, the rest are tested pixel by pixel, in
 // SIMD lanes where the edge values of a block fit 32 bits. Small triangles skip the blocks:
-// their few pixels are tested at once, one by one or in one 8x8 window of lanes.
+// their few pixels are tested at once, in one vector of lanes laid out as the kernel's quads
+// (pixels within four quads), one by one, or in one 8x8 window of lanes.
 #include <algorithm>
 #include <array>
 #include <cstdlib>
