@@ -146,14 +146,11 @@ bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], c
   return true;
 }
 
-}  // namespace
-
-void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
-  if (emitter.samples() > 1) return rasterizeTriangleSamples(t, tile, emitter);
-  const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
-  if (minX > maxX || minY > maxY) return;
+/// The paths after the quad window's, out of line: the block walk keeps a large frame, which
+/// the many small triangles that take the quad window need not set up.
+[[gnu::noinline]] void rasterizeTriangleBeyondQuads(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY,
+                                                   std::int32_t maxX, std::int32_t maxY, QuadEmitter& emitter) {
   static_assert(kSmallTriangleSpan * kSmallTriangleSpan < kBlockSize * kBlockSize && kSmallTriangleSpan <= kBlockSize);
-  if (rasterizeQuadWindow(t, minX, minY, maxX, maxY, emitter)) return;
   if (t.maxX - t.minX < kSmallTriangleSpan && t.maxY - t.minY < kSmallTriangleSpan)
     return rasterizeSmallTriangle(t, minX, minY, maxX, maxY, emitter);
   const std::int64_t stepX[3] = {t.edgeA[0] * kSampleStep, t.edgeA[1] * kSampleStep, t.edgeA[2] * kSampleStep};
@@ -200,6 +197,16 @@ void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& 
     }
     for (int e = 0; e < 3; ++e) walk.row[e] += walk.stepY[e];
   }
+}
+
+}  // namespace
+
+void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
+  if (emitter.samples() > 1) return rasterizeTriangleSamples(t, tile, emitter);
+  const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
+  if (minX > maxX || minY > maxY) return;
+  if (rasterizeQuadWindow(t, minX, minY, maxX, maxY, emitter)) return;
+  rasterizeTriangleBeyondQuads(t, minX, minY, maxX, maxY, emitter);
 }
 
 }  // namespace softgpu::detail
