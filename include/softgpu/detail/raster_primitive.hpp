@@ -123,6 +123,11 @@ static_assert(offsetof(FullRecord, varyings) == sizeof(RasterPrimitive) &&
               offsetof(FullRecord, linear) == sizeof(RasterPrimitive) + sizeof(VaryingPlanes) &&
               sizeof(FullRecord) == recordBytes({true, true}));
 
+/// Pixels in a primitive's bounds (what Hi-Z and deferral weigh a primitive by).
+inline std::int64_t boundsArea(const RasterPrimitive& p) {
+  return std::int64_t(p.maxX - p.minX + 1) * (p.maxY - p.minY + 1);
+}
+
 /// A primitive's pixel bounds within a tile, inclusive, widened to 32 bits (empty: min > max).
 struct TileBounds {
   std::int32_t minX, minY, maxX, maxY;

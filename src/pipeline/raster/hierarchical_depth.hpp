@@ -29,8 +29,7 @@ class HierarchicalDepth {
   /// Whether the primitive is a triangle with at least a block's pixels of bounds: smaller
   /// triangles are cheaper to test per quad than to bound.
   static bool spansABlock(const RasterPrimitive& primitive) {
-    return primitive.kind == PrimitiveKind::Triangle &&
-           std::int64_t(primitive.maxX - primitive.minX + 1) * (primitive.maxY - primitive.minY + 1) >= 8 * 8;
+    return primitive.kind == PrimitiveKind::Triangle && boundsArea(primitive) >= 8 * 8;
   }
   /// Whether no fragment of the triangle in the block at (x, y) can pass the depth test.
   bool rejects(const RasterPrimitive& triangle, std::int32_t x, std::int32_t y);

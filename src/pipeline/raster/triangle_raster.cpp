@@ -24,7 +24,7 @@ constexpr std::int32_t kSmallTriangleSpan = 4;
 /// A small triangle: its few pixels tested one by one (the same integer edge values as the
 /// block path), grouped into the at most 2x2 blocks they fall in and emitted in the block
 /// path's order with the same masks. Hi-Z is never asked: it applies only to triangles of at
-/// least 64 pixels of bounds (HierarchicalDepth::appliesTo), and these have at most 16.
+/// least 64 pixels of bounds (HierarchicalDepth::spansABlock), and these have at most 16.
 void rasterizeSmallTriangle(const RasterPrimitive& t, std::int32_t minX, std::int32_t minY, std::int32_t maxX,
                             std::int32_t maxY, QuadEmitter& emitter) {
   const std::int32_t bx0 = minX & ~(kBlockSize - 1), by0 = minY & ~(kBlockSize - 1);
@@ -49,23 +49,21 @@ void rasterizeSmallTriangle(const RasterPrimitive& t, std::int32_t minX, std::in
 /// vector of lanes.
 struct QuadWindowPattern {
   static constexpr int kPixels = 16;
-  static_assert(kPixels % kLaneCount == 0 || kLaneCount % kPixels == 0);
-  static constexpr int kVectors = kPixels > kLaneCount ? kPixels / kLaneCount : 1;
+  static_assert(kPixels % kLaneCount == 0, "lanes are at most 16 (AVX-512 floats)");
+  static constexpr int kVectors = kPixels / kLaneCount;
   std::array<LaneInts, kVectors> column, row;
-  LaneInts::mask_type inWindow;  // lanes past the 16 pixels (lanes wider than the window) stay out
 
   QuadWindowPattern() {
     for (int v = 0; v < kVectors; ++v) {
       column[v] = LaneInts([v](int lane) {
-        const int p = (v * kLaneCount + lane) % kPixels;
+        const int p = v * kLaneCount + lane;
         return 2 * ((p >> 2) & 1) + (p & 1);
       });
       row[v] = LaneInts([v](int lane) {
-        const int p = (v * kLaneCount + lane) % kPixels;
+        const int p = v * kLaneCount + lane;
         return 2 * (p >> 3) + ((p >> 1) & 1);
       });
     }
-    inWindow = LaneInts([](int lane) { return lane; }) < LaneInts(kPixels);
   }
 };
 
@@ -89,7 +87,7 @@ bool rasterizeQuadWindow(const RasterPrimitive& t, std::int32_t minX, std::int32
   std::uint32_t lanes = 0;
   for (int v = 0; v < QuadWindowPattern::kVectors; ++v) {
     const LaneInts &column = pattern.column[v], &row = pattern.row[v];
-    auto inside = pattern.inWindow && column >= c0 && column <= c1 && row >= r0 && row <= r1;
+    auto inside = column >= c0 && column <= c1 && row >= r0 && row <= r1;
     for (int e = 0; e < 3; ++e)
       inside = inside && (column * static_cast<std::int32_t>(t.edgeA[e] * kSampleStep) +
                               row * static_cast<std::int32_t>(t.edgeB[e] * kSampleStep) +
@@ -97,12 +95,12 @@ bool rasterizeQuadWindow(const RasterPrimitive& t, std::int32_t minX, std::int32
                           0);
     lanes |= static_cast<std::uint32_t>(laneBits(inside)) << (v * kLaneCount);
   }
-  emitter.emitQuads(x0, y0, lanes & 0xFFFFu);
+  emitter.emitQuads(x0, y0, lanes);
   return true;
 }
 
 /// Triangles whose bounds span at most this many pixels per axis, and fewer pixels than Hi-Z
-/// asks for (HierarchicalDepth::appliesTo), may take the window path.
+/// asks for (HierarchicalDepth::spansABlock), may take the window path.
 constexpr std::int32_t kWindowSpan = kBlockSize;
 
 /// The part of `window` (bit 8 * row + column for the pixel at (column, row) from the window's
@@ -157,7 +155,7 @@ bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], c
   const std::int64_t stepY[3] = {t.edgeB[0] * kSampleStep, t.edgeB[1] * kSampleStep, t.edgeB[2] * kSampleStep};
   static_assert(kWindowSpan <= kBlockSize);
   if (t.maxX - t.minX < kWindowSpan && t.maxY - t.minY < kWindowSpan &&
-      std::int64_t(t.maxX - t.minX + 1) * (t.maxY - t.minY + 1) < kPixelsPerBlock &&
+      boundsArea(t) < kPixelsPerBlock &&
       rasterizeWindow(t, stepX, stepY, minX, minY, maxX, maxY, emitter))
     return;
   const std::int64_t span = kBlockSize - 1;

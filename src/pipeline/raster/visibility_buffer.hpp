@@ -35,7 +35,7 @@ class VisibilityBuffer {
   static bool mayDefer(const DrawContext& draw, const AttachmentSet& attachments);
   /// Whether a primitive of a draw that mayDefer is large enough for deferral to pay.
   static bool largeEnough(const RasterPrimitive& primitive) {
-    return std::int64_t(primitive.maxX - primitive.minX + 1) * (primitive.maxY - primitive.minY + 1) >= kMinDeferredArea;
+    return boundsArea(primitive) >= kMinDeferredArea;
   }
   /// Whether shading the draw's primitives now may leave the run deferred: they overwrite
   /// every attachment, so deferred fragments they hide need not be shaded first.
