@@ -2,10 +2,12 @@
 // setupTriangle, its one-triangle original: for random triangles (large, a few pixels, under
 // 2x2 sample points, zero-area, with horizontal and vertical edges, partly outside a scissored
 // viewport, with vertices anywhere within the batch's reach) and every cull mode and front face, each lane keeps or culls as setupTriangle does
-// and writes the same record, field for field and bit for bit.
+// and writes the same record, field for field and bit for bit, and the coverage of its quad
+// window that the integer edge functions give.
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cstdlib>
 #include <random>
 
 #include "pipeline/frontend/primitive_setup.hpp"
@@ -70,6 +72,31 @@ void expectSamePlane(const ScreenGradient& a, const ScreenGradient& b, const cha
   expectSameBits(a.b, b.b, field);
 }
 
+/// What the batch must find as the record's quad window lanes: the pixels of the 4x4 window at
+/// the bounds' even corner whose samples pass all three integer edge functions, when the
+/// bounds fit the window and the edge values there fit 32 bits; else 0 (the backend tests).
+QuadWindowLanes expectedWindowLanes(const RasterPrimitive& t) {
+  const std::int64_t x0 = t.minX & ~1, y0 = t.minY & ~1;
+  if (t.maxX - x0 >= 4 || t.maxY - y0 >= 4) return 0;
+  const std::int64_t sx = x0 * 256 + 128, sy = y0 * 256 + 128;
+  for (int e = 0; e < 3; ++e) {
+    const std::int64_t origin = t.edgeA[e] * sx + t.edgeB[e] * sy + t.edgeC[e];
+    const std::int64_t reach = (std::abs(std::int64_t{t.edgeA[e]}) + std::abs(std::int64_t{t.edgeB[e]})) * 256 * 3;
+    if (std::abs(origin) + reach >= (std::int64_t{1} << 31)) return 0;
+  }
+  QuadWindowLanes lanes = 0;
+  for (int row = 0; row < 4; ++row)
+    for (int column = 0; column < 4; ++column) {
+      const std::int64_t x = x0 + column, y = y0 + row;
+      if (x < t.minX || x > t.maxX || y < t.minY || y > t.maxY) continue;
+      bool inside = true;
+      for (int e = 0; e < 3; ++e)
+        inside = inside && t.edgeA[e] * (x * 256 + 128) + t.edgeB[e] * (y * 256 + 128) + t.edgeC[e] >= 0;
+      if (inside) lanes |= static_cast<QuadWindowLanes>(1u << quadWindowLane(column, row));
+    }
+  return lanes;
+}
+
 void expectSameRecord(const FullRecord& batchedRecord, const FullRecord& singleRecord) {
   const RasterPrimitive &batched = batchedRecord.primitive, &single = singleRecord.primitive;
   EXPECT_EQ(batched.kind, single.kind);
@@ -94,6 +121,9 @@ void expectSameRecord(const FullRecord& batchedRecord, const FullRecord& singleR
   expectSamePlane(batched.invW, single.invW, "invW");
   expectSamePlane(batched.depth, single.depth, "depth");
   EXPECT_EQ(batched.viewport, single.viewport);
+  // The one field setupTriangle leaves to the backend.
+  EXPECT_EQ(single.windowLanes, 0);
+  EXPECT_EQ(batched.windowLanes, expectedWindowLanes(single));
 }
 
 TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
@@ -105,7 +135,7 @@ TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
   draw.kernels = &kernels;
   const ViewportTransform vp = scissoredViewport();
   TriangleSource source(7);
-  int kept = 0, culled = 0;
+  int kept = 0, culled = 0, windowed = 0;
   for (const CullMode cull : {CullMode::None, CullMode::Back, CullMode::Front})
     for (const FrontFace frontFace : {FrontFace::CounterClockwise, FrontFace::Clockwise})
       for (int round = 0; round < 400; ++round) {
@@ -136,11 +166,13 @@ TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
           writeBatchTriangle(setup, t, vp, draw, id, nullptr, batched.primitive);
           SCOPED_TRACE(testing::Message() << "round " << round << " lane " << t);
           expectSameRecord(batched, single);
+          windowed += batched.primitive.windowLanes != 0;
         }
       }
   // Both outcomes were exercised in numbers.
   EXPECT_GT(kept, 4000);
   EXPECT_GT(culled, 4000);
+  EXPECT_GT(windowed, 1000);
 }
 
 }  // namespace

@@ -53,10 +53,37 @@ struct RecordLayout {
   bool linear = false;    ///< LinearPlanes follow those (only with varyings)
 };
 
+/// A triangle's pixels within the 4x4 pixels whose top-left is its bounds' corner rounded down
+/// to even coordinates (four 2x2 quads), in the fragment kernel's lane order: bit 4 * quad +
+/// 2 * dy + dx, the quads row by row.
+using QuadWindowLanes = std::uint16_t;
+
+/// The lane of the pixel at (column, row) from the quad window's origin.
+constexpr int quadWindowLane(int column, int row) {
+  return 4 * (2 * (row >> 1) + (column >> 1)) + 2 * (row & 1) + (column & 1);
+}
+/// The column and row from the quad window's origin of the pixel in lane `lane`.
+constexpr int quadWindowColumn(int lane) { return 2 * ((lane >> 2) & 1) + (lane & 1); }
+constexpr int quadWindowRow(int lane) { return 2 * (lane >> 3) + ((lane >> 1) & 1); }
+
+/// The lanes of the window's pixels in columns c0..c1 and rows r0..r1 (inclusive).
+constexpr QuadWindowLanes quadWindowLanesWithin(int c0, int c1, int r0, int r1) {
+  QuadWindowLanes lanes = 0;
+  for (int lane = 0; lane < 16; ++lane) {
+    const int column = quadWindowColumn(lane), row = quadWindowRow(lane);
+    if (column >= c0 && column <= c1 && row >= r0 && row <= r1) lanes |= static_cast<QuadWindowLanes>(1u << lane);
+  }
+  return lanes;
+}
+
 struct RasterPrimitive {
-  PrimitiveKind kind = PrimitiveKind::Triangle;
-  bool frontFacing = true;
+  // Bit fields: with them the window's lanes fit beside, and the record keeps its size.
+  PrimitiveKind kind : 2 = PrimitiveKind::Triangle;
+  bool frontFacing : 1 = true;
   std::uint8_t viewport = 0;  ///< its index, which selects the depth range (DrawContext::depthRanges)
+  /// Triangles whose bounds fit their quad window: its covered pixels, as batched setup found
+  /// them (8 triangles at a time, where the backend would test one). 0: test the edges.
+  QuadWindowLanes windowLanes = 0;
   std::uint32_t primitiveId = 0;
   const DrawContext* draw = nullptr;
 

@@ -5,7 +5,9 @@
 // of setupTriangle's time per triangle (kernel_bench). The arithmetic is setupTriangle's,
 // in doubles: window positions are below kBatchSetupReach, so its integer products are exact
 // in a double's 53 bits, and its plane math was done in double already; each lane's record is
-// bit for bit the one setupTriangle writes.
+// bit for bit the one setupTriangle writes, but for one addition: the coverage of a small
+// triangle's quad window (RasterPrimitive::windowLanes), tested here for 8 triangles at once
+// so that the backend need not test it for each.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +51,7 @@ struct TriangleBatchSetup {
   std::int32_t edgeA[3][kTriangleBatch], edgeB[3][kTriangleBatch];
   std::int64_t edgeC[3][kTriangleBatch];
   std::int32_t minX[kTriangleBatch], maxX[kTriangleBatch], minY[kTriangleBatch], maxY[kTriangleBatch];
+  std::int32_t windowLanes[kTriangleBatch];  ///< RasterPrimitive::windowLanes
   float refX[kTriangleBatch], refY[kTriangleBatch];
   float linear[4][kTriangleBatch];  ///< linearB1.a, .b, linearB2.a, .b
   float persp[4][kTriangleBatch];   ///< perspB1.a, .b, perspB2.a, .b
@@ -68,6 +71,7 @@ inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const 
                                RasterPrimitive& out) {
   out.kind = PrimitiveKind::Triangle;
   out.frontFacing = setup.frontFacing[lane];
+  out.windowLanes = static_cast<QuadWindowLanes>(setup.windowLanes[lane]);
   out.primitiveId = primitiveId;
   out.draw = &draw;
   for (int i = 0; i < 3; ++i) {

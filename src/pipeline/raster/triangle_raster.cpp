@@ -55,14 +55,8 @@ struct QuadWindowPattern {
 
   QuadWindowPattern() {
     for (int v = 0; v < kVectors; ++v) {
-      column[v] = LaneInts([v](int lane) {
-        const int p = v * kLaneCount + lane;
-        return 2 * ((p >> 2) & 1) + (p & 1);
-      });
-      row[v] = LaneInts([v](int lane) {
-        const int p = v * kLaneCount + lane;
-        return 2 * (p >> 3) + ((p >> 1) & 1);
-      });
+      column[v] = LaneInts([v](int lane) { return quadWindowColumn(v * kLaneCount + lane); });
+      row[v] = LaneInts([v](int lane) { return quadWindowRow(v * kLaneCount + lane); });
     }
   }
 };
@@ -197,10 +191,22 @@ bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], c
   }
 }
 
+/// A triangle whose quad window's coverage setup found: those lanes, cut to the tile where the
+/// window crosses the tile's border.
+void emitSetUpWindow(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
+  const std::int32_t x0 = t.minX & ~1, y0 = t.minY & ~1;
+  std::uint32_t lanes = t.windowLanes;
+  const std::int32_t right = tile.x + tile.width - 1, bottom = tile.y + tile.height - 1;
+  if (x0 < tile.x || y0 < tile.y || x0 + 3 > right || y0 + 3 > bottom)
+    lanes &= quadWindowLanesWithin(tile.x - x0, right - x0, tile.y - y0, bottom - y0);
+  if (lanes) emitter.emitQuads(x0, y0, lanes);
+}
+
 }  // namespace
 
 void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
   if (emitter.samples() > 1) return rasterizeTriangleSamples(t, tile, emitter);
+  if (t.windowLanes != 0 && emitter.takesQuads()) return emitSetUpWindow(t, tile, emitter);
   const auto [minX, minY, maxX, maxY] = boundsInTile(t, tile);
   if (minX > maxX || minY > maxY) return;
   if (rasterizeQuadWindow(t, minX, minY, maxX, maxY, emitter)) return;
