@@ -237,6 +237,55 @@ TEST(PipelineFillRule, JitteredGridCoversEveryPixelExactlyOnce) {
   }
 }
 
+TEST(PipelineFillRule, AFineGridInOneDrawGivesEachPixelToTheReferencesTriangle) {
+  // Cells of 2 px: batched setup finds most triangles' coverage in their quad windows
+  // (RasterPrimitive::windowLanes), which only draws of many small triangles take. One mesh
+  // with every vertex on a pixel center (edges through many of them), one with the inner
+  // vertices moved by up to a fifth of a cell on the 1/256 grid (too little to fold it).
+  for (std::uint32_t seed : {4u, 5u}) {
+    Rng rng(seed);
+    constexpr int kCells = 36;
+    const double jitter = seed == 4 ? 0.0 : 0.4;
+    std::vector<dvec2> v((kCells + 1) * (kCells + 1));
+    for (int j = 0; j <= kCells; ++j)
+      for (int i = 0; i <= kCells; ++i) {
+        dvec2 p{-3.5 + 2.0 * i, -3.5 + 2.0 * j};
+        if (i > 0 && j > 0 && i < kCells && j < kCells)
+          p = {std::round((p.x + rng.uniform(-jitter, jitter)) * 256) / 256,
+               std::round((p.y + rng.uniform(-jitter, jitter)) * 256) / 256};
+        v[j * (kCells + 1) + i] = p;
+      }
+    std::vector<WindowTriangle> tris;
+    for (int j = 0; j < kCells; ++j)
+      for (int i = 0; i < kCells; ++i) {
+        const dvec2 a = v[j * (kCells + 1) + i], b = v[j * (kCells + 1) + i + 1];
+        const dvec2 c = v[(j + 1) * (kCells + 1) + i + 1], d = v[(j + 1) * (kCells + 1) + i];
+        if (rng.unit() < 0.5) {
+          tris.push_back({{a, b, c}});
+          tris.push_back({{a, c, d}});
+        } else {
+          tris.push_back({{a, b, d}});
+          tris.push_back({{b, c, d}});
+        }
+      }
+    const std::vector<int> ids = renderIdImage(sharedDevice(), tris, kW, kH);
+    std::vector<int> want(static_cast<std::size_t>(kW) * kH, 0), owners(want.size(), 0);
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      const SnappedTriangle t = snap(tris[i]);
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x)
+          if (referenceCovers(t, x, y)) {
+            want[static_cast<std::size_t>(y) * kW + x] = static_cast<int>(i) + 1;
+            ++owners[static_cast<std::size_t>(y) * kW + x];
+          }
+    }
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      ASSERT_EQ(owners[i], 1) << "seed " << seed << ": the reference covers pixel " << i << " " << owners[i] << " times";
+      ASSERT_EQ(ids[i], want[i]) << "seed " << seed << ": pixel (" << i % kW << "," << i / kW << ")";
+    }
+  }
+}
+
 TEST(PipelineFillRule, GridWithAllVerticesOnPixelCentersCoversEachPixelOnce) {
   // Every vertex on a pixel center: edges pass through many centers, which the rule must
   // give to exactly one side. The outer ring (at pixel centers 0.5 and W - 0.5) bounds the

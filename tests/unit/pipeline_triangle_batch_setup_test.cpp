@@ -30,6 +30,24 @@ class TriangleSource {
  public:
   explicit TriangleSource(unsigned seed) : rng_(seed) {}
 
+  /// A small triangle around the sample of a pixel inside the viewport (or with a top and a
+  /// left edge through it), reaching up to two pixels right and down of it: always kept, and
+  /// within its quad window.
+  void nextSmall(WindowVertex (&w)[3]) {
+    const std::int64_t x = 256 * coordinate(8, 185) + 128, y = 256 * coordinate(4, 135) + 128;
+    const auto jitter = [&] { return coordinate(0, 60); };
+    w[0] = {x - 150 - jitter(), y - 100 - jitter(), 0.5f, 1.0f};
+    w[1] = {x + 300 + 5 * jitter(), y - 100 - jitter(), 0.5f, 1.0f};
+    switch (rng_() % 3) {
+      case 0: w[2] = {x - 150 - jitter(), y + 300 + 5 * jitter(), 0.5f, 1.0f}; break;  // the right angle top left
+      case 1: w[2] = {w[1].x, w[1].x - x + y + 50, 0.5f, 1.0f}; break;  // top right, the sample above the diagonal
+      default:  // a top and a left edge through the pixel's sample: on them, it is covered (top-left rule)
+        w[0] = {x, y, 0.5f, 1.0f};
+        w[1].y = y;
+        w[2] = {x, y + 300 + 5 * jitter(), 0.5f, 1.0f};
+    }
+  }
+
   void next(WindowVertex (&w)[3]) {
     const int kind = static_cast<int>(rng_() % 7);
     const std::int64_t span = kind == 0 ? 256 * 120 : kind == 1 ? 256 * 6 : 400;  // large, small, sub-pixel
@@ -121,9 +139,12 @@ void expectSameRecord(const FullRecord& batchedRecord, const FullRecord& singleR
   expectSamePlane(batched.invW, single.invW, "invW");
   expectSamePlane(batched.depth, single.depth, "depth");
   EXPECT_EQ(batched.viewport, single.viewport);
-  // The one field setupTriangle leaves to the backend.
+  // The one field setupTriangle leaves to the backend, as the batch may (where few of its
+  // triangles are small).
   EXPECT_EQ(single.windowLanes, 0);
-  EXPECT_EQ(batched.windowLanes, expectedWindowLanes(single));
+  if (batched.windowLanes != 0) {
+    EXPECT_EQ(batched.windowLanes, expectedWindowLanes(single));
+  }
 }
 
 TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
@@ -172,7 +193,38 @@ TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
   // Both outcomes were exercised in numbers.
   EXPECT_GT(kept, 4000);
   EXPECT_GT(culled, 4000);
-  EXPECT_GT(windowed, 1000);
+  EXPECT_GT(windowed, 100);
+}
+
+TEST(PipelineTriangleBatchSetup, BatchesOfSmallTrianglesCarryTheirQuadWindowsCoverage) {
+  PipelineState state;
+  PipelineKernels kernels;
+  DrawContext draw;
+  draw.state = &state;
+  draw.kernels = &kernels;
+  const ViewportTransform vp = scissoredViewport();
+  TriangleSource source(11);
+  QuadWindowLanes lanesSeen = 0;
+  for (int round = 0; round < 2000; ++round) {
+    TriangleBatch batch;
+    WindowVertex w[kTriangleBatch][3];
+    for (int t = 0; t < kTriangleBatch; ++t) {
+      source.nextSmall(w[t]);
+      batch.add(w[t][0], w[t][1], w[t][2]);
+    }
+    TriangleBatchSetup setup;
+    setupTriangleBatch(batch, vp, CullMode::None, FrontFace::CounterClockwise, setup);
+    for (int t = 0; t < kTriangleBatch; ++t) {
+      ASSERT_TRUE(setup.kept[t]);
+      FullRecord record;
+      writeBatchTriangle(setup, t, vp, draw, 0, nullptr, record.primitive);
+      SCOPED_TRACE(testing::Message() << "round " << round << " lane " << t);
+      EXPECT_EQ(record.primitive.windowLanes, expectedWindowLanes(record.primitive));
+      EXPECT_NE(record.primitive.windowLanes, 0);  // it covers its pixel's sample
+      lanesSeen |= record.primitive.windowLanes;
+    }
+  }
+  for (int quad = 0; quad < 4; ++quad) EXPECT_NE((lanesSeen >> (4 * quad)) & 15, 0) << "quad " << quad;
 }
 
 }  // namespace

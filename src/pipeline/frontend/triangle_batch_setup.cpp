@@ -11,6 +11,9 @@ using Doubles = stdx::fixed_size_simd<double, kTriangleBatch>;
 using DoubleMask = Doubles::mask_type;
 using Ints = stdx::fixed_size_simd<std::int32_t, kTriangleBatch>;
 
+/// The fewest triangles of a batch whose bounds fit their quad window for setup to test it.
+constexpr int kMinWindowLanes = kTriangleBatch / 2;
+
 Doubles load(const double* values) { return Doubles(values, stdx::element_aligned); }
 
 void store(const Doubles& v, float* out) {
@@ -40,7 +43,12 @@ void store(const DoubleMask& m, bool* out) { m.copy_to(out, stdx::element_aligne
   Ints lanes(0);
   const Doubles x0 = stdx::floor(minX * 0.5) * 2.0, y0 = stdx::floor(minY * 0.5) * 2.0;
   fits = candidates && maxX - x0 < 4.0 && maxY - y0 < 4.0;
-  if (!stdx::any_of(fits)) return lanes;
+  // The 16 pixels cost the same for one lane as for eight: a batch where few fit leaves them
+  // to the backend (a mesh of larger triangles, as the bunny's, lost 1% to them).
+  if (stdx::popcount(fits) < kMinWindowLanes) {
+    fits = DoubleMask(false);
+    return lanes;
+  }
   const Doubles sx = x0 * 256.0 + 128.0, sy = y0 * 256.0 + 128.0;
   Doubles origin[3], stepX[3], stepY[3];
   for (int e = 0; e < 3; ++e) {
