@@ -60,7 +60,12 @@ std::unique_ptr<ModeDraw> makeModeDraw(ShadingMode mode, bool textured, Device& 
       return std::make_unique<ShaderDraw<render::GouraudShader>>(device, state);
     case ShadingMode::Texture: return std::make_unique<ShaderDraw<render::TextureShader>>(device, state);
     case ShadingMode::Unlit:
-    case ShadingMode::Depth: return std::make_unique<ShaderDraw<render::UnlitShader>>(device, state);
+    case ShadingMode::Depth: {
+      // Its shader reads only the position: the other attributes need not be fetched.
+      PipelineState positionOnly = state;
+      std::erase_if(positionOnly.vertexLayout.attributes, [](const VertexAttribute& a) { return a.location != 0; });
+      return std::make_unique<ShaderDraw<render::UnlitShader>>(device, positionOnly);
+    }
     case ShadingMode::Normal: return std::make_unique<ShaderDraw<render::NormalShader>>(device, state);
     case ShadingMode::Id: return std::make_unique<ShaderDraw<render::IdShader>>(device, state);
   }
