@@ -77,10 +77,10 @@ constexpr QuadWindowLanes quadWindowLanesWithin(int c0, int c1, int r0, int r1) 
 }
 
 struct RasterPrimitive {
+  PrimitiveKind kind = PrimitiveKind::Triangle;
   // Bit fields: with them the window's lanes fit beside, and the record keeps its size.
-  PrimitiveKind kind : 2 = PrimitiveKind::Triangle;
   bool frontFacing : 1 = true;
-  std::uint8_t viewport = 0;  ///< its index, which selects the depth range (DrawContext::depthRanges)
+  std::uint8_t viewport : 7 = 0;  ///< its index, which selects the depth range (DrawContext::depthRanges)
   /// Triangles whose bounds fit their quad window: its covered pixels, as batched setup found
   /// them (8 triangles at a time, where the backend would test one). 0: test the edges.
   QuadWindowLanes windowLanes = 0;
@@ -121,6 +121,7 @@ struct RasterPrimitive {
   std::byte* tail() { return reinterpret_cast<std::byte*>(this) + sizeof(RasterPrimitive); }
 };
 
+static_assert(kMaxViewports <= 128, "RasterPrimitive::viewport holds 7 bits");
 static_assert(sizeof(RasterPrimitive) % alignof(VaryingPlanes) == 0 && sizeof(VaryingPlanes) % alignof(LinearPlanes) == 0,
               "the parts after a record must be aligned where they follow it");
 
@@ -134,6 +135,16 @@ constexpr std::size_t recordBytes(RecordLayout layout) {
 /// for RasterPrimitive).
 inline RasterPrimitive* createRecord(void* storage, RecordLayout layout) {
   auto* record = new (storage) RasterPrimitive;
+  if (layout.varyings) new (&record->varyingPlanes()) VaryingPlanes;
+  if (layout.linear) new (&record->linearPlanes()) LinearPlanes;
+  return record;
+}
+
+/// Creates a record as `make` returns it (a RasterPrimitive prvalue, which is built in place),
+/// with the layout's parts in `storage`: the record's fields are then written once, not first
+/// with their defaults.
+template <class Make> RasterPrimitive* createRecord(void* storage, RecordLayout layout, Make&& make) {
+  auto* record = new (storage) RasterPrimitive(make());
   if (layout.varyings) new (&record->varyingPlanes()) VaryingPlanes;
   if (layout.linear) new (&record->linearPlanes()) LinearPlanes;
   return record;

@@ -276,8 +276,8 @@ class PrimitiveProcessor {
         ++stats_.primitivesCulled;
         continue;
       }
-      RasterPrimitive* prim = beginPrimitive();
-      writeBatchTriangle(setup, t, vp, draw_, batched_[t].id, attributes_, *prim);
+      RasterPrimitive* prim = beginPrimitive([&] { return batchTriangle(setup, t, vp, draw_, batched_[t].id); });
+      storeBatchVaryingPlanes(setup, t, attributes_, *prim);
       if (floats_ > 0) {
         const float* const* v = batched_[t].vertices;
         writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
@@ -374,10 +374,11 @@ class PrimitiveProcessor {
     return finishPrimitive(result, prim);
   }
 
-  RasterPrimitive* beginPrimitive() {
+  /// A record with its defaults, or as `make` returns it (createRecord), and its attributes.
+  template <class... Make> RasterPrimitive* beginPrimitive(Make&&... make) {
     arena_.prefetchForWrite(kRecordWritePrefetch, recordBytes_);
     mark_ = arena_.mark();
-    RasterPrimitive* prim = allocateRecord();
+    RasterPrimitive* prim = allocateRecord(std::forward<Make>(make)...);
     attributes_ = allocateAttributes();
     return prim;
   }
@@ -388,8 +389,9 @@ class PrimitiveProcessor {
     return floats_ > 0 ? arena_.allocate<float>(3 * static_cast<std::size_t>(floats_)) : nullptr;
   }
 
-  RasterPrimitive* allocateRecord() {
-    return createRecord(arena_.allocateBytes(recordBytes(layout_), alignof(RasterPrimitive)), layout_);
+  template <class... Make> RasterPrimitive* allocateRecord(Make&&... make) {
+    return createRecord(arena_.allocateBytes(recordBytes(layout_), alignof(RasterPrimitive)), layout_,
+                        std::forward<Make>(make)...);
   }
 
   /// Bins a primitive that setup kept, or frees it; returns whether it was kept.

@@ -64,34 +64,45 @@ struct TriangleBatchSetup {
 void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
                         TriangleBatchSetup& out);
 
-/// Writes triangle `lane` of a kept setup into `out`, as setupTriangle would, with `attributes`
-/// (which the caller fills). Inline: it runs once per binned triangle.
-inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
-                               const DrawContext& draw, std::uint32_t primitiveId, const float* attributes,
-                               RasterPrimitive& out) {
-  out.kind = PrimitiveKind::Triangle;
-  out.frontFacing = setup.frontFacing[lane];
-  out.windowLanes = static_cast<QuadWindowLanes>(setup.windowLanes[lane]);
-  out.primitiveId = primitiveId;
-  out.draw = &draw;
-  for (int i = 0; i < 3; ++i) {
-    out.edgeA[i] = setup.edgeA[i][lane];
-    out.edgeB[i] = setup.edgeB[i][lane];
-    out.edgeC[i] = setup.edgeC[i][lane];
-  }
-  // Within the viewport's pixels (a kept triangle covers some), so within 16 bits.
-  out.minX = static_cast<std::int16_t>(setup.minX[lane]);
-  out.maxX = static_cast<std::int16_t>(setup.maxX[lane]);
-  out.minY = static_cast<std::int16_t>(setup.minY[lane]);
-  out.maxY = static_cast<std::int16_t>(setup.maxY[lane]);
-  out.refX = setup.refX[lane];
-  out.refY = setup.refY[lane];
+/// The record of triangle `lane` of a kept setup, as setupTriangle writes it but for the parts
+/// after it (storeBatchVaryingPlanes). Inline: it runs once per binned triangle.
+inline RasterPrimitive batchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
+                                     const DrawContext& draw, std::uint32_t primitiveId) {
+  // Within the viewport's pixels (a kept triangle covers some), so bounds within 16 bits.
+  return {.kind = PrimitiveKind::Triangle,
+          .frontFacing = setup.frontFacing[lane],
+          .viewport = static_cast<std::uint8_t>(vp.index),
+          .windowLanes = static_cast<QuadWindowLanes>(setup.windowLanes[lane]),
+          .primitiveId = primitiveId,
+          .draw = &draw,
+          .refX = setup.refX[lane],
+          .refY = setup.refY[lane],
+          .invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]},
+          .depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]},
+          .minX = static_cast<std::int16_t>(setup.minX[lane]),
+          .minY = static_cast<std::int16_t>(setup.minY[lane]),
+          .maxX = static_cast<std::int16_t>(setup.maxX[lane]),
+          .maxY = static_cast<std::int16_t>(setup.maxY[lane]),
+          .edgeA = {setup.edgeA[0][lane], setup.edgeA[1][lane], setup.edgeA[2][lane]},
+          .edgeB = {setup.edgeB[0][lane], setup.edgeB[1][lane], setup.edgeB[2][lane]},
+          .edgeC = {setup.edgeC[0][lane], setup.edgeC[1][lane], setup.edgeC[2][lane]}};
+}
+
+/// Stores triangle `lane`'s varying planes in the parts after its record, with `attributes`
+/// (which the caller fills).
+inline void storeBatchVaryingPlanes(const TriangleBatchSetup& setup, int lane, const float* attributes,
+                                    RasterPrimitive& out) {
   storeVaryingPlanes(out, attributes, {setup.persp[0][lane], setup.persp[1][lane]},
                      {setup.persp[2][lane], setup.persp[3][lane]}, {setup.linear[0][lane], setup.linear[1][lane]},
                      {setup.linear[2][lane], setup.linear[3][lane]});
-  out.invW = {setup.invW[0][lane], setup.invW[1][lane], setup.invW[2][lane]};
-  out.depth = {setup.depth[0][lane], setup.depth[1][lane], setup.depth[2][lane]};
-  out.viewport = vp.index;
+}
+
+/// Writes triangle `lane` of a kept setup into `out` with its parts (tests, benchmarks).
+inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
+                               const DrawContext& draw, std::uint32_t primitiveId, const float* attributes,
+                               RasterPrimitive& out) {
+  out = batchTriangle(setup, lane, vp, draw, primitiveId);
+  storeBatchVaryingPlanes(setup, lane, attributes, out);
 }
 
 }  // namespace softgpu::detail
