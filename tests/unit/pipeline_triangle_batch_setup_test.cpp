@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <cstdlib>
 #include <random>
 
 #include "pipeline/frontend/primitive_setup.hpp"
@@ -92,16 +91,10 @@ void expectSamePlane(const ScreenGradient& a, const ScreenGradient& b, const cha
 
 /// What the batch must find as the record's quad window lanes: the pixels of the 4x4 window at
 /// the bounds' even corner whose samples pass all three integer edge functions, when the
-/// bounds fit the window and the edge values there fit 32 bits; else 0 (the backend tests).
+/// bounds fit the window; else 0 (the backend tests).
 QuadWindowLanes expectedWindowLanes(const RasterPrimitive& t) {
   const std::int64_t x0 = t.minX & ~1, y0 = t.minY & ~1;
   if (t.maxX - x0 >= 4 || t.maxY - y0 >= 4) return 0;
-  const std::int64_t sx = x0 * 256 + 128, sy = y0 * 256 + 128;
-  for (int e = 0; e < 3; ++e) {
-    const std::int64_t origin = t.edgeA[e] * sx + t.edgeB[e] * sy + t.edgeC[e];
-    const std::int64_t reach = (std::abs(std::int64_t{t.edgeA[e]}) + std::abs(std::int64_t{t.edgeB[e]})) * 256 * 3;
-    if (std::abs(origin) + reach >= (std::int64_t{1} << 31)) return 0;
-  }
   QuadWindowLanes lanes = 0;
   for (int row = 0; row < 4; ++row)
     for (int column = 0; column < 4; ++column) {

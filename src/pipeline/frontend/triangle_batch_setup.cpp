@@ -9,7 +9,6 @@ namespace {
 
 using Doubles = stdx::fixed_size_simd<double, kTriangleBatch>;
 using DoubleMask = Doubles::mask_type;
-using Ints = stdx::fixed_size_simd<std::int32_t, kTriangleBatch>;
 
 /// The fewest triangles of a batch whose bounds fit their quad window for setup to test it.
 constexpr int kMinWindowLanes = kTriangleBatch / 2;
@@ -30,17 +29,16 @@ void store(const Doubles& v, std::int64_t* out) {
 
 void store(const DoubleMask& m, bool* out) { m.copy_to(out, stdx::element_aligned); }
 
-/// The covered pixels (as QuadWindowLanes) of the triangles among `candidates` whose bounds fit
-/// their quad window, which `fits` returns; 0 for the others. The edge values at the window's origin, integers below
-/// 2^53 (see kBatchSetupReach), are exact in doubles; within the window they are tested in
-/// 32-bit lanes where they fit (the backend's own test, which the others are left to), as
-/// 8 lanes of 32 bits cost half of 8 of 64.
+/// The covered pixels (as QuadWindowLanes, in doubles) of the triangles among `candidates` whose
+/// bounds fit their quad window, which `fits` returns; 0 for the others. The edge values are
+/// integers below 2^53 (see kBatchSetupReach), exact in doubles, so the coverage is the
+/// backend's integer test's.
 // Inlined and unrolled, so that the lanes stay in registers and each pixel's bit is a constant.
-[[gnu::always_inline]] inline Ints quadWindowLanes(const Doubles (&edgeA)[3], const Doubles (&edgeB)[3],
-                                                   const Doubles (&edgeC)[3], const Doubles& minX, const Doubles& minY,
-                                                   const Doubles& maxX, const Doubles& maxY,
-                                                   const DoubleMask& candidates, DoubleMask& fits) {
-  Ints lanes(0);
+[[gnu::always_inline]] inline Doubles quadWindowLanes(const Doubles (&edgeA)[3], const Doubles (&edgeB)[3],
+                                                      const Doubles (&edgeC)[3], const Doubles& minX,
+                                                      const Doubles& minY, const Doubles& maxX, const Doubles& maxY,
+                                                      const DoubleMask& candidates, DoubleMask& fits) {
+  Doubles lanes(0.0);
   const Doubles x0 = stdx::floor(minX * 0.5) * 2.0, y0 = stdx::floor(minY * 0.5) * 2.0;
   fits = candidates && maxX - x0 < 4.0 && maxY - y0 < 4.0;
   // The 16 pixels cost the same for one lane as for eight: a batch where few fit leaves them
@@ -50,40 +48,23 @@ void store(const DoubleMask& m, bool* out) { m.copy_to(out, stdx::element_aligne
     return lanes;
   }
   const Doubles sx = x0 * 256.0 + 128.0, sy = y0 * 256.0 + 128.0;
-  Doubles origin[3], stepX[3], stepY[3];
+  Doubles rowValue[3], columnStep[3][4];
   for (int e = 0; e < 3; ++e) {
-    origin[e] = edgeA[e] * sx + edgeB[e] * sy + edgeC[e];
-    stepX[e] = edgeA[e] * 256.0;
-    stepY[e] = edgeB[e] * 256.0;
-    fits = fits && stdx::abs(origin[e]) + (stdx::abs(stepX[e]) + stdx::abs(stepY[e])) * 3.0 < 2147483648.0;
+    rowValue[e] = edgeA[e] * sx + edgeB[e] * sy + edgeC[e];
+    for (int c = 0; c < 4; ++c) columnStep[e][c] = edgeA[e] * (256.0 * c);
   }
-  // The other lanes test nothing, with values that convert to 32 bits.
-  Doubles first(4.0);
-  stdx::where(fits, first) = 0.0;
-  Ints rowValue[3], columnStep[3][4], rowStep[3];
-  for (int e = 0; e < 3; ++e) {
-    stdx::where(!fits, origin[e]) = 0.0;
-    stdx::where(!fits, stepX[e]) = 0.0;
-    stdx::where(!fits, stepY[e]) = 0.0;
-    rowValue[e] = stdx::static_simd_cast<Ints>(origin[e]);
-    rowStep[e] = stdx::static_simd_cast<Ints>(stepY[e]);
-    const Ints step = stdx::static_simd_cast<Ints>(stepX[e]);
-    for (int c = 0; c < 4; ++c) columnStep[e][c] = step * c;
-  }
-  // The window's columns and rows within the bounds (none for the other lanes).
-  const Ints c0 = stdx::static_simd_cast<Ints>(stdx::max(minX - x0, first));
-  const Ints c1 = stdx::static_simd_cast<Ints>(maxX - x0), r0 = stdx::static_simd_cast<Ints>(stdx::max(minY - y0, first));
-  const Ints r1 = stdx::static_simd_cast<Ints>(maxY - y0);
+  DoubleMask inColumn[4];
+  for (int c = 0; c < 4; ++c) inColumn[c] = x0 + c >= minX && x0 + c <= maxX;
 #pragma GCC unroll 4
   for (int r = 0; r < 4; ++r) {
-    const auto inRow = r0 <= r && r1 >= r;
+    const DoubleMask inRow = fits && y0 + r >= minY && y0 + r <= maxY;
 #pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
-      auto inside = inRow && c0 <= c && c1 >= c;
-      for (int e = 0; e < 3; ++e) inside = inside && rowValue[e] + columnStep[e][c] >= 0;
-      stdx::where(inside, lanes) |= std::int32_t{1} << quadWindowLane(c, r);
+      DoubleMask inside = inRow && inColumn[c];
+      for (int e = 0; e < 3; ++e) inside = inside && rowValue[e] + columnStep[e][c] >= 0.0;
+      stdx::where(inside, lanes) += static_cast<double>(1u << quadWindowLane(c, r));
     }
-    for (int e = 0; e < 3; ++e) rowValue[e] += rowStep[e];
+    for (int e = 0; e < 3; ++e) rowValue[e] += edgeB[e] * 256.0;
   }
   return lanes;
 }
@@ -125,14 +106,13 @@ void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp,
   const Doubles maxY = stdx::min(last(stdx::max(stdx::max(y[0], y[1]), y[2])), Doubles(vp.y1 - 1));
   kept = kept && minX <= maxX && minY <= maxY;
   DoubleMask windowed;
-  const Ints lanes = quadWindowLanes(edgeA, edgeB, edgeC, minX, minY, maxX, maxY, kept, windowed);
-  lanes.copy_to(out.windowLanes, stdx::element_aligned);
+  const Doubles lanes = quadWindowLanes(edgeA, edgeB, edgeC, minX, minY, maxX, maxY, kept, windowed);
+  store(lanes, out.windowLanes);
   // Bounds of at most 2x2 sample points: kept only if one of them is covered, as setupTriangle
-  // tests them. The window's lanes tell for those it took (all but large triangles cut to a
-  // few pixels by the viewport); the others test their 2x2 sample points here.
+  // tests them. The window's lanes tell for those it took; the others (in batches of few
+  // small triangles) test their 2x2 sample points here.
   const DoubleMask tiny = maxX - minX < 2.0 && maxY - minY < 2.0;
-  DoubleMask covered = windowed;
-  for (int t = 0; t < kTriangleBatch; ++t) covered[t] = covered[t] && out.windowLanes[t] != 0;
+  DoubleMask covered = windowed && lanes != 0.0;
   const DoubleMask untested = kept && tiny && !windowed;
   if (stdx::any_of(untested)) {
     for (int dy = 0; dy < 2; ++dy)
