@@ -89,6 +89,20 @@ void expectSamePlane(const ScreenGradient& a, const ScreenGradient& b, const cha
   expectSameBits(a.b, b.b, field);
 }
 
+/// The setup of a batch of `count` triangles that `next` makes, their vertices kept in `w`.
+template <class Next>
+TriangleBatchSetup setUpBatch(Next next, int count, const ViewportTransform& vp, CullMode cull, FrontFace frontFace,
+                              WindowVertex (&w)[kTriangleBatch][3]) {
+  TriangleBatch batch;
+  for (int t = 0; t < count; ++t) {
+    next(w[t]);
+    batch.add(w[t][0], w[t][1], w[t][2]);
+  }
+  TriangleBatchSetup setup;
+  setupTriangleBatch(batch, vp, cull, frontFace, setup);
+  return setup;
+}
+
 /// What the batch must find as the record's quad window lanes: the pixels of the 4x4 window at
 /// the bounds' even corner whose samples pass all three integer edge functions, when the
 /// bounds fit the window; else 0 (the backend tests).
@@ -155,14 +169,9 @@ TEST(PipelineTriangleBatchSetup, EachLaneKeepsAndWritesWhatSetupTriangleDoes) {
       for (int round = 0; round < 400; ++round) {
         // Full batches, and a short one now and then (lanes past the count keep old triangles).
         const int count = round % 9 == 8 ? 1 + round % kTriangleBatch : kTriangleBatch;
-        TriangleBatch batch;
         WindowVertex w[kTriangleBatch][3];
-        for (int t = 0; t < count; ++t) {
-          source.next(w[t]);
-          batch.add(w[t][0], w[t][1], w[t][2]);
-        }
-        TriangleBatchSetup setup;
-        setupTriangleBatch(batch, vp, cull, frontFace, setup);
+        const TriangleBatchSetup setup =
+            setUpBatch([&](WindowVertex (&v)[3]) { source.next(v); }, count, vp, cull, frontFace, w);
         for (int t = 0; t < count; ++t) {
           const SetupVertex v[3] = {{{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
                                     {{0.0f, 0.0f, 0.0f, 1.0f}, nullptr},
@@ -199,14 +208,9 @@ TEST(PipelineTriangleBatchSetup, BatchesOfSmallTrianglesCarryTheirQuadWindowsCov
   TriangleSource source(11);
   QuadWindowLanes lanesSeen = 0;
   for (int round = 0; round < 2000; ++round) {
-    TriangleBatch batch;
     WindowVertex w[kTriangleBatch][3];
-    for (int t = 0; t < kTriangleBatch; ++t) {
-      source.nextSmall(w[t]);
-      batch.add(w[t][0], w[t][1], w[t][2]);
-    }
-    TriangleBatchSetup setup;
-    setupTriangleBatch(batch, vp, CullMode::None, FrontFace::CounterClockwise, setup);
+    const TriangleBatchSetup setup = setUpBatch([&](WindowVertex (&v)[3]) { source.nextSmall(v); }, kTriangleBatch,
+                                                vp, CullMode::None, FrontFace::CounterClockwise, w);
     for (int t = 0; t < kTriangleBatch; ++t) {
       ASSERT_TRUE(setup.kept[t]);
       FullRecord record;
