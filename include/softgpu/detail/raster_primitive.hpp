@@ -77,6 +77,7 @@ constexpr QuadWindowLanes quadWindowLanesWithin(int c0, int c1, int r0, int r1) 
 }
 
 struct RasterPrimitive {
+  // A whole byte: g++ 12 cannot list-initialize a scoped-enum bit field (batchTriangle does).
   PrimitiveKind kind = PrimitiveKind::Triangle;
   // Bit fields: with them the window's lanes fit beside, and the record keeps its size.
   bool frontFacing : 1 = true;
