@@ -132,23 +132,19 @@ constexpr std::size_t recordBytes(RecordLayout layout) {
          (layout.linear ? sizeof(LinearPlanes) : 0);
 }
 
-/// Creates a record with the layout's parts in `storage` (recordBytes(layout) bytes, aligned
-/// for RasterPrimitive).
-inline RasterPrimitive* createRecord(void* storage, RecordLayout layout) {
-  auto* record = new (storage) RasterPrimitive;
-  if (layout.varyings) new (&record->varyingPlanes()) VaryingPlanes;
-  if (layout.linear) new (&record->linearPlanes()) LinearPlanes;
-  return record;
-}
-
 /// Creates a record as `make` returns it (a RasterPrimitive prvalue, which is built in place),
-/// with the layout's parts in `storage`: the record's fields are then written once, not first
-/// with their defaults.
+/// with the layout's parts, in `storage` (recordBytes(layout) bytes, aligned for
+/// RasterPrimitive): a record's fields are then written once, not first with their defaults.
 template <class Make> RasterPrimitive* createRecord(void* storage, RecordLayout layout, Make&& make) {
   auto* record = new (storage) RasterPrimitive(make());
   if (layout.varyings) new (&record->varyingPlanes()) VaryingPlanes;
   if (layout.linear) new (&record->linearPlanes()) LinearPlanes;
   return record;
+}
+
+/// Creates a record with its defaults and the layout's parts in `storage`.
+inline RasterPrimitive* createRecord(void* storage, RecordLayout layout) {
+  return createRecord(storage, layout, [] { return RasterPrimitive{}; });
 }
 
 /// A record with every part, for records kept in arrays or on the stack (tests, benchmarks):
