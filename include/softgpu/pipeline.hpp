@@ -7,6 +7,7 @@
 
 #include "softgpu/detail/draw_context.hpp"
 #include "softgpu/detail/fragment_kernel.hpp"
+#include "softgpu/detail/mixed_fragment_kernel.hpp"
 #include "softgpu/detail/multisample_fragment_kernel.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 #include "softgpu/pipeline_state.hpp"
@@ -58,6 +59,8 @@ template <Shader S> class Pipeline : public PipelineBase {
     data->kernels.fragment = perSample ? &detail::shadeQuadBatchMultisample<S> : &detail::shadeQuadBatch<S>;
     if constexpr (detail::hasEarlyFragmentTests<S>())
       if (!perSample) data->kernels.fragmentVisible = &detail::shadeQuadBatch<S, true>;
+    if constexpr (detail::shaderIndependentLanes<S>())
+      if (!perSample) data->kernels.fragmentMixed = &detail::shadeMixedQuadBatch<S>;
     data->kernels.overwrittenAttachments = detail::overwrittenAttachments(state, detail::shaderColorOutputs<S>());
     data->kernels.varyingFloats = kFloats;
     data->kernels.record = detail::recordLayoutOf<S>();

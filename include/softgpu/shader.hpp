@@ -53,7 +53,12 @@ struct VertexInput {
 };
 
 /// What a fragment shader invocation reads. With F = Lanes, each lane is one pixel of a
-/// 2x2 quad; all lanes of a batch belong to the same primitive.
+/// 2x2 quad; all lanes of a batch belong to the same primitive, unless the shader declares
+/// `static constexpr bool independentLanes = true`: a promise that fragment() computes each
+/// lane from that lane's inputs alone, with no derivatives (dFdx, dFdy, texture samples that
+/// choose their level of detail) and without reading primitiveId. The pipeline may then shade
+/// the pixels of several primitives of a draw, all of one facing, in one batch (small
+/// triangles' pixels share quads), and primitiveId is that of one of them.
 template <class F, class V> struct FragmentInput {
   V varyings;
   /// Window x, y of the pixel center (x + 0.5, y + 0.5), window depth z, and 1/w.
@@ -120,6 +125,11 @@ template <class S> constexpr int shaderColorOutputs() {
 }
 template <class S> constexpr bool shaderDualSourceBlend() {
   if constexpr (requires { S::dualSourceBlend; }) return S::dualSourceBlend;
+  return false;
+}
+/// Whether the shader declares independentLanes (see FragmentInput).
+template <class S> constexpr bool shaderIndependentLanes() {
+  if constexpr (requires { S::independentLanes; }) return S::independentLanes;
   return false;
 }
 template <class S> constexpr bool shaderMayDiscard() {

@@ -59,6 +59,10 @@ using VertexKernel = void (*)(const void* shader, const VertexFetch& fetch, cons
 /// written (bit i = lane i).
 using FragmentKernel = std::uint64_t (*)(const RasterPrimitive& primitive, const QuadBatch& batch,
                                 const AttachmentSet& attachments, FragmentCounters& counters);
+struct MixedQuadBatch;
+/// The same for a batch whose lanes belong to several primitives of one draw (MixedQuadBatch).
+using MixedFragmentKernel = std::uint64_t (*)(const MixedQuadBatch& batch, const AttachmentSet& attachments,
+                                              FragmentCounters& counters);
 
 struct PipelineKernels {
   VertexKernel vertex = nullptr;
@@ -66,6 +70,9 @@ struct PipelineKernels {
   /// Shades fragments a visibility pass found visible (no depth test); null when the shader
   /// has late fragment tests, so hidden surface removal cannot apply to it.
   FragmentKernel fragmentVisible = nullptr;
+  /// Shades batches of several primitives' pixels; null unless the shader declares
+  /// independentLanes and the 1-sample kernel applies.
+  MixedFragmentKernel fragmentMixed = nullptr;
   /// How many attachments, from attachment 0, each fragment overwrites whole (written by
   /// the shader with a full write mask): hidden surface removal needs all of the target's.
   int overwrittenAttachments = 0;
@@ -101,12 +108,13 @@ struct DrawContext {
   std::array<DepthRange, kMaxViewports> depthRanges{};
 };
 
-/// The depth range a primitive's fragments are clamped to.
-inline const DepthRange& depthRangeOf(const RasterPrimitive& p) { return p.draw->depthRanges[p.viewport]; }
+/// The depth range a primitive's fragments are clamped to (Primitive: a RasterPrimitive, or
+/// anything with its draw and viewport).
+template <class Primitive> const DepthRange& depthRangeOf(const Primitive& p) { return p.draw->depthRanges[p.viewport]; }
 
 /// Fragment depths clamped to the primitive's depth range. Always inlined: as a call it takes
 /// and returns its vectors through memory (g++ made it one where no kernel flattens it).
-[[gnu::always_inline]] inline Lanes clampToDepthRange(const RasterPrimitive& p, const Lanes& depth) {
+template <class Primitive> [[gnu::always_inline]] inline Lanes clampToDepthRange(const Primitive& p, const Lanes& depth) {
   const DepthRange& range = depthRangeOf(p);
   return clamp(depth, Lanes(range.min), Lanes(range.max));
 }

@@ -1,5 +1,6 @@
 // What the rasterizer hands the fragment kernel: up to kQuadsPerBatch 2x2 quads of one
-// primitive, each with a 4-bit coverage mask, and where the attachments of the tile are.
+// primitive (or, for some shaders, of several), each with a 4-bit coverage mask, and where
+// the attachments of the tile are.
 #pragma once
 
 #include <array>
@@ -22,6 +23,19 @@ struct QuadBatch {
   /// Only the first `count` quads of the target's samples are set: left uninitialized so that
   /// batches of 1-sample targets cost no more to create.
   std::array<std::array<std::uint8_t, kQuadsPerBatch>, kMaxSamples> sampleCoverage;
+};
+
+struct RasterPrimitive;
+
+/// A batch whose quads hold pixels of several primitives of one draw, all of one facing and
+/// viewport and none covering a pixel another covers, for shaders that declare
+/// independentLanes: lane i belongs to primitives[p] for the p whose bit i is set in
+/// lanesOf[p]; lanes no primitive covers take primitive 0's planes.
+struct MixedQuadBatch {
+  QuadBatch quads;
+  int primitiveCount = 0;
+  std::array<const RasterPrimitive*, kLaneCount> primitives{};
+  std::array<std::uint32_t, kLaneCount> lanesOf{};
 };
 
 struct AttachmentSet {

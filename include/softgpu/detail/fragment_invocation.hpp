@@ -13,10 +13,11 @@
 namespace softgpu::detail {
 
 /// The shader at window position (x, y) = ref + (dx, dy), with window depth `depth`; sample
-/// shading passes the sample's index and its position in the pixel.
-template <class S>
+/// shading passes the sample's index and its position in the pixel. Primitive: the batch's
+/// RasterPrimitive, or the per-lane planes of a batch of several (MixedPlanes).
+template <class S, class Primitive>
 [[gnu::noinline]] SOFTGPU_FLATTEN FragmentOutput<Lanes, shaderColorOutputs<S>()> runFragmentShader(
-    const S& shader, const RasterPrimitive& prim, const Lanes& x, const Lanes& y, const Lanes& dx, const Lanes& dy,
+    const S& shader, const Primitive& prim, const Lanes& x, const Lanes& y, const Lanes& dx, const Lanes& dy,
     const Lanes& depth, int sampleId = 0, vec2 samplePosition = {0.5f, 0.5f}) {
   FragmentInput<Lanes, typename S::template Varyings<Lanes>> in{};
   const Lanes invW = evaluatePlane(prim.invW, dx, dy);

@@ -20,10 +20,11 @@ namespace softgpu::detail {
 /// The lanes' pixel centers relative to the primitive's reference point, and their window
 /// depth from the depth plane, clamped to the viewport's range. The visibility pass of hidden
 /// surface removal computes depth with this same function, so both paths test equal values.
+/// Primitive: a RasterPrimitive, or the per-lane planes of several (MixedPlanes).
 struct LaneGeometry {
   Lanes px, py, dx, dy, depth;
 
-  LaneGeometry(const RasterPrimitive& prim, const LaneLayout& layout) {
+  template <class Primitive> LaneGeometry(const Primitive& prim, const LaneLayout& layout) {
     px = stdx::static_simd_cast<Lanes>(layout.x) + 0.5f;
     py = stdx::static_simd_cast<Lanes>(layout.y) + 0.5f;
     dx = px - prim.refX;
@@ -49,17 +50,13 @@ SOFTGPU_FLATTEN inline LaneMask testVisibility(const RasterPrimitive& prim, cons
   return live;
 }
 
-// flatten: the lane math (std::experimental::simd's helpers) is inlined into the kernel;
-// without it g++ leaves some as calls passing whole vectors. The shader itself runs in
-// runFragmentShader, one copy per shader type, and the general depth/stencil and color paths
-// are the library's.
-// Returns the lanes whose fragments were written (bit i = lane i).
-//
-// kDepthResolved: the batch holds only fragments that the visibility pass (testVisibility)
-// found visible, whose depth test and write are done: shade and write color only.
-template <class S, bool kDepthResolved = false>
-SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
-                                             const AttachmentSet& attachments, FragmentCounters& counters) {
+/// A fragment kernel's work on one batch; returns the lanes whose fragments were written (bit
+/// i = lane i). Primitive: the batch's RasterPrimitive, or the per-lane planes of several
+/// (MixedPlanes). kDepthResolved: the batch holds only fragments that the visibility pass
+/// (testVisibility) found visible, whose depth test and write are done: shade and write color.
+template <class S, bool kDepthResolved, class Primitive>
+[[gnu::always_inline]] inline std::uint64_t shadeQuads(const Primitive& prim, const QuadBatch& batch,
+                                                       const AttachmentSet& attachments, FragmentCounters& counters) {
   constexpr bool kEarlyDepth = hasEarlyFragmentTests<S>();
   static_assert(!kDepthResolved || kEarlyDepth, "only early-tested shaders are shaded after a visibility pass");
   const DrawContext& draw = *prim.draw;
@@ -96,6 +93,16 @@ SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const 
   if (none(live)) return 0;
   writeColorLanes(attachments, state, out, batch, layout, live);
   return laneBits(live);
+}
+
+// flatten: the lane math (std::experimental::simd's helpers) is inlined into the kernel;
+// without it g++ leaves some as calls passing whole vectors. The shader itself runs in
+// runFragmentShader, one copy per shader type, and the general depth/stencil and color paths
+// are the library's.
+template <class S, bool kDepthResolved = false>
+SOFTGPU_FLATTEN std::uint64_t shadeQuadBatch(const RasterPrimitive& prim, const QuadBatch& batch,
+                                             const AttachmentSet& attachments, FragmentCounters& counters) {
+  return shadeQuads<S, kDepthResolved>(prim, batch, attachments, counters);
 }
 
 }  // namespace softgpu::detail

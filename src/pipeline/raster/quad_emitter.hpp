@@ -33,6 +33,7 @@ struct alignas(64) TileState {
 struct DrawInTile {
   const DrawContext* draw = nullptr;
   FragmentKernel kernel = nullptr;
+  MixedFragmentKernel mixedKernel = nullptr;  ///< on a 1-sample target, the shader's fragmentMixed
   Image* depth32 = nullptr;  ///< the depth attachment when it is D32F and depth bounds are off
   bool mayDefer = false;     ///< VisibilityBuffer::mayDefer
   bool overwrites = false;   ///< VisibilityBuffer::overwrites
@@ -42,6 +43,7 @@ struct DrawInTile {
   void select(const DrawContext& d, const AttachmentSet& attachments, const TileState& tile) {
     draw = &d;
     kernel = d.kernels->fragment;
+    mixedKernel = attachments.samples == 1 ? d.kernels->fragmentMixed : nullptr;
     depth32 = attachments.depth && attachments.depth->format() == Format::D32_FLOAT && !d.state->depthBounds.testEnable
                   ? attachments.depth
                   : nullptr;

@@ -9,6 +9,16 @@ namespace softgpu::detail {
 
 /// Triangles: edge functions tested per block (reject / accept whole / per pixel).
 void rasterizeTriangle(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
+
+/// The covered pixels of a small triangle within a tile, as the lanes (QuadWindowLanes' order)
+/// of the four quads whose top-left pixel is (x, y), both even.
+struct QuadWindow {
+  std::int32_t x = 0, y = 0;
+  std::uint32_t lanes = 0;
+};
+/// The quad window whose coverage setup found (RasterPrimitive::windowLanes, not 0), cut to the
+/// tile where it crosses the tile's border; its lanes may then be 0.
+QuadWindow setUpQuadWindowInTile(const RasterPrimitive& triangle, const Rect& tile);
 /// Triangles on a multisampled target: the same edge functions at each standard sample
 /// location (triangle_sample_raster.cpp); rasterizeTriangle forwards there.
 void rasterizeTriangleSamples(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);

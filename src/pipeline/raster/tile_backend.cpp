@@ -1,6 +1,7 @@
 // The per-tile backend (see tile_backend.hpp).
 #include "tile_backend.hpp"
 
+#include "mixed_quad_emitter.hpp"
 #include "rasterizers.hpp"
 
 namespace softgpu::detail {
@@ -19,9 +20,15 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, con
   state.visibility.begin(rect);
 
   DrawInTile draw;
+  MixedQuadEmitter mixed(attachments, state);
   bins.forEachPrimitive(tile, [&](const RasterPrimitive& prim) {
     if (prim.draw != draw.draw) draw.select(*prim.draw, attachments, state);
     FragmentCounters& counters = countersByDraw[prim.draw->drawIndex];
+    if (mixed.accepts(prim, draw)) {
+      mixed.emit(prim, setUpQuadWindowInTile(prim, rect), draw, counters);
+      return;
+    }
+    mixed.flush();  // what follows sees the batch's fragments
     std::uint32_t owner = 0;
     if (draw.mayDefer && VisibilityBuffer::largeEnough(prim)) {
       owner = state.visibility.add(prim, attachments, countersByDraw);
@@ -36,6 +43,7 @@ void renderTile(const TileBins& bins, int tile, const AttachmentSet& target, con
       case PrimitiveKind::Point: rasterizePoint(prim, rect, emitter); break;
     }
   });
+  mixed.flush();
   state.visibility.resolve(attachments, countersByDraw);
   state.memory.end();
 }

@@ -38,6 +38,7 @@ struct PhongShader {
     vec3T<F> normal;
     vec3T<F> viewPosition;
   };
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   MeshUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
@@ -61,6 +62,7 @@ struct GouraudShader {
     vec3T<F> front;
     vec3T<F> back;
   };
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   MeshUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
@@ -140,6 +142,7 @@ struct TextureShader {
 
 struct UnlitShader {
   template <class F> struct Varyings {};
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   MeshUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
@@ -156,6 +159,7 @@ struct NormalShader {
   template <class F> struct Varyings {
     vec3T<F> normal;
   };
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   MeshUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
