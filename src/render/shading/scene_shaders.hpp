@@ -262,6 +262,7 @@ struct SceneNormalShader {
   template <class F> struct Varyings {
     vec3T<F> normal;
   };
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   SceneUniforms u;
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const { return {sceneVertex(u, in, clip).worldNormal}; }

@@ -9,6 +9,7 @@ namespace softgpu::render {
 
 struct ShadowDepthShader {
   template <class F> struct Varyings {};
+  static constexpr bool independentLanes = true;  // no derivatives, no primitiveId
   mat4 worldViewProjection;  ///< the light face's view-projection times the caster's world matrix
 
   Varyings<float> vertex(const VertexInput& in, vec4& clip) const {
