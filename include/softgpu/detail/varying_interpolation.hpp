@@ -51,7 +51,7 @@ void interpolateVaryings(const Primitive& prim, const Lanes& dx, const Lanes& dy
     }
     static_assert(sizeof(VaryingsF) == kFloats * sizeof(Lanes), "Varyings<F> must hold only F members");
     Lanes* v = reinterpret_cast<Lanes*>(&varyings);
-    const auto& a = planes.attributes;
+    const auto* a = &planes.attributes[0];  // a copy of the pointer: the stores to v cannot move it
     [&]<int... K>(std::integer_sequence<int, K...>) {
       ((v[K] = interpolationOf<S>(K) == Interpolation::NoPerspective
                    ? a[K] + l1 * a[kFloats + K] + l2 * a[2 * kFloats + K]

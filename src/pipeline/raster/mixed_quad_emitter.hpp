@@ -16,8 +16,8 @@ namespace softgpu::detail {
 
 class MixedQuadEmitter {
  public:
+  /// The owner flushes the last batch (before the tile's memory is written back).
   MixedQuadEmitter(const AttachmentSet& attachments, TileState& tile) : attachments_(attachments), tile_(tile) {}
-  ~MixedQuadEmitter() { flush(); }
   MixedQuadEmitter(const MixedQuadEmitter&) = delete;
   MixedQuadEmitter& operator=(const MixedQuadEmitter&) = delete;
 
@@ -27,9 +27,8 @@ class MixedQuadEmitter {
   /// saves), of a draw with a mixed kernel on a 1-sample target, not deferred to the
   /// visibility buffer, and shading it need not resolve deferred primitives first.
   bool accepts(const RasterPrimitive& primitive, const DrawInTile& draw) const {
-    return primitive.windowLanes != 0 && draw.mixedKernel != nullptr && primitive.kind == PrimitiveKind::Triangle &&
-           !(draw.mayDefer && VisibilityBuffer::largeEnough(primitive)) &&
-           (draw.overwrites || tile_.visibility.empty());
+    return primitive.windowLanes != 0 && draw.mixedKernel != nullptr &&  // window lanes: a triangle
+           !(draw.mayDefer && VisibilityBuffer::largeEnough(primitive)) && (draw.overwrites || tile_.visibility.empty());
   }
 
   /// Adds the primitive's quad window (setUpQuadWindowInTile) to the batch of `draw`, whose

@@ -10,6 +10,10 @@ namespace softgpu::detail {
 /// Triangles: edge functions tested per block (reject / accept whole / per pixel).
 void rasterizeTriangle(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
 
+/// Triangles on a multisampled target: the same edge functions at each standard sample
+/// location (triangle_sample_raster.cpp); rasterizeTriangle forwards there.
+void rasterizeTriangleSamples(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
+
 /// The covered pixels of a small triangle within a tile, as the lanes (QuadWindowLanes' order)
 /// of the four quads whose top-left pixel is (x, y), both even.
 struct QuadWindow {
@@ -19,9 +23,7 @@ struct QuadWindow {
 /// The quad window whose coverage setup found (RasterPrimitive::windowLanes, not 0), cut to the
 /// tile where it crosses the tile's border; its lanes may then be 0.
 QuadWindow setUpQuadWindowInTile(const RasterPrimitive& triangle, const Rect& tile);
-/// Triangles on a multisampled target: the same edge functions at each standard sample
-/// location (triangle_sample_raster.cpp); rasterizeTriangle forwards there.
-void rasterizeTriangleSamples(const RasterPrimitive& triangle, const Rect& tile, QuadEmitter& emitter);
+
 /// Lines, one pixel wide: x-major lines get one fragment per pixel column whose center lies
 /// in [min x, max x) of the segment, at the row floor(y(center)); y-major lines likewise by
 /// rows. The half-open span keeps connected strips from drawing shared vertices twice.
