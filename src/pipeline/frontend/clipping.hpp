@@ -3,6 +3,7 @@
 // lines against the whole view volume; whole-point culling.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "softgpu/math/vec.hpp"
@@ -23,7 +24,13 @@ struct ClipPlanes {
   vec4 plane[kCount];
   float offset[kCount];
 
-  float distance(int p, const vec4& position) const { return dot(plane[p], position) + offset[p]; }
+  /// The dot product fused as g++ contracts it, spelled out so that the vertex preparation's
+  /// lanes (vertex_preparation.cpp) compute the same bits.
+  float distance(int p, const vec4& position) const {
+    const vec4& n = plane[p];
+    return std::fma(position.w, n.w, std::fma(position.z, n.z, std::fma(position.x, n.x, position.y * n.y))) +
+           offset[p];
+  }
 };
 
 /// Near and far alone allow w = 0 when z = 0 too (a vertex at the homogeneous origin, or

@@ -14,6 +14,7 @@
 #include "primitive_setup.hpp"
 #include "triangle_batch_setup.hpp"
 #include "vertex_collection.hpp"
+#include "vertex_preparation.hpp"
 #include "softgpu/detail/vertex_kernel.hpp"
 
 namespace softgpu::detail {
@@ -78,44 +79,6 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
   return set;
 }
 
-/// What a triangle needs of each of its vertices before clipping and setup, computed once per
-/// shaded vertex instead of once per triangle that uses it (a mesh vertex is in about six):
-/// the outcode against viewport 0's planes and the snapped window position.
-struct VertexPrep {
-  static constexpr std::uint32_t kNotFinite = 1u << 31;  ///< a position component is not finite
-  static constexpr std::uint32_t kNoWindow = 1u << 30;   ///< the window position is beyond kBatchSetupReach
-  std::uint32_t code = 0;  ///< outcode, with the flags above
-  std::int32_t x = 0, y = 0;
-  float z = 0.0f, invW = 0.0f;
-};
-static_assert(ClipPlanes::kCount < 30, "the outcode bits must leave room for VertexPrep's flags");
-
-/// The preparation of `count` shaded vertices (stride floats apart) for viewport 0.
-void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t count, const ViewportTransform& vp,
-                     const ClipPlanes& planes, VertexPrep* out) {
-  for (std::uint32_t i = 0; i < count; ++i) {
-    const float* v = shaded + i * stride;
-    const vec4 p{v[0], v[1], v[2], v[3]};
-    VertexPrep& prep = out[i];
-    __builtin_prefetch(out + i + kWritePrefetchVertices, 1);  // as shadeVertices does for its output
-    if (!finite(p)) {
-      prep.code = VertexPrep::kNotFinite;
-      continue;
-    }
-    prep.code = outcode(planes, p);
-    if (prep.code != 0) continue;  // clipped or culled: the window position is not used
-    const WindowVertex w = toWindow(p, vp);
-    if (std::abs(w.x) >= kBatchSetupReach || std::abs(w.y) >= kBatchSetupReach) {
-      prep.code = VertexPrep::kNoWindow;
-      continue;
-    }
-    prep.x = static_cast<std::int32_t>(w.x);
-    prep.y = static_cast<std::int32_t>(w.y);
-    prep.z = w.z;
-    prep.invW = w.invW;
-  }
-}
-
 /// Triangles ahead of the one being assembled whose vertices are prefetched: a shaded vertex
 /// was written by whichever worker shaded its task, and a line another core wrote takes 110 ns
 /// to arrive here (22 ns from the core's own L3), about a triangle's whole setup time.
@@ -149,6 +112,7 @@ class PrimitiveProcessor {
       : draw_(*in.draw), state_(*in.draw->state), arena_(target.bins.chunkArena(chunk)), bins_(target.bins),
         chunk_(chunk), floats_(in.draw->kernels->varyingFloats), layout_(in.draw->kernels->record),
         recordBytes_(primitiveRecordBytes(*in.draw->kernels)),
+        recordStride_((recordBytes_ + alignof(RasterPrimitive) - 1) / alignof(RasterPrimitive) * alignof(RasterPrimitive)),
         writesViewportIndex_(in.draw->kernels->writesViewportIndex), viewports_(viewports),
         setsUpInBatches_(state_.multisample.rasterizationSamples == 1 && !state_.depthBias.enable) {
     // Depth clamp: no near/far clipping; setup clamps fragment depth to the viewport instead.
@@ -271,20 +235,29 @@ class PrimitiveProcessor {
     const ViewportTransform& vp = viewports_.transform[0];
     TriangleBatchSetup setup;
     setupTriangleBatch(batch_, vp, state_.cullMode, state_.frontFace, setup);
-    for (int t = 0; t < batch_.count; ++t) {
-      if (!setup.kept[t]) {
-        ++stats_.primitivesCulled;
-        continue;
-      }
-      RasterPrimitive* prim = beginPrimitive([&] { return batchTriangle(setup, t, vp, draw_, batched_[t].id); });
-      storeBatchVaryingPlanes(setup, t, attributes_, *prim);
+    int kept = 0;
+    for (int t = 0; t < batch_.count; ++t) kept += setup.kept[t];
+    stats_.primitivesCulled += batch_.count - kept;
+    stats_.primitivesRasterized += kept;
+    // One allocation for the batch's records: the arena's state lives in memory, and a record's
+    // stores (bytes that may alias it) would make the compiler reload it for every record.
+    std::byte* next = allocateRecords(kept);
+    const std::size_t attributeOffset = recordBytes(layout_);
+    const RasterPrimitive* records[kTriangleBatch];
+    for (int t = 0, k = 0; t < batch_.count; ++t) {
+      if (!setup.kept[t]) continue;
+      RasterPrimitive* prim = createRecord(next, layout_, [&] { return batchTriangle(setup, t, vp, draw_, batched_[t].id); });
+      float* attributes = floats_ > 0 ? reinterpret_cast<float*>(next + attributeOffset) : nullptr;
+      next += recordStride_;
+      storeBatchVaryingPlanes(setup, t, attributes, *prim);
       if (floats_ > 0) {
         const float* const* v = batched_[t].vertices;
-        writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes_);
+        writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes);
       }
-      ++stats_.primitivesRasterized;
-      bins_.insert(chunk_, prim);
+      records[k++] = prim;
     }
+    // Binned after all are written, so that the bins' state is not reloaded after each record.
+    bins_.insert(chunk_, records, kept);
     batch_.count = 0;
   }
 
@@ -383,6 +356,15 @@ class PrimitiveProcessor {
     return prim;
   }
 
+  /// Storage for `count` records of batched setup, each with its attributes, recordStride_
+  /// bytes apart; the lines past them prefetched for writing as beginPrimitive does.
+  std::byte* allocateRecords(int count) {
+    if (count == 0) return nullptr;
+    const std::size_t bytes = static_cast<std::size_t>(count) * recordStride_;
+    arena_.prefetchForWrite(kRecordWritePrefetch, bytes);
+    return static_cast<std::byte*>(arena_.allocateBytes(bytes, alignof(RasterPrimitive)));
+  }
+
   /// A primitive's 3 x N attributes; none for a draw without varyings (the arena would give
   /// it a byte, and the next record would be aligned past it).
   float* allocateAttributes() {
@@ -422,7 +404,8 @@ class PrimitiveProcessor {
   PipelineStatistics stats_;
   int floats_;
   RecordLayout layout_;      ///< the parts of the draw's records
-  std::size_t recordBytes_;  ///< a record and its attributes
+  std::size_t recordBytes_;   ///< a record and its attributes
+  std::size_t recordStride_;  ///< from one record of a batch to the next: recordBytes_, aligned
   bool writesViewportIndex_;
   const ViewportSet& viewports_;
   std::uint32_t activePlanes_ = ~0u;  ///< clip planes in use (depth clamp drops near and far)
@@ -508,24 +491,29 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
         const std::uint32_t begin = group + chunk * perChunk;
         const std::uint32_t end = std::min(groupEnd, begin + perChunk);
         withSlotLookup(slots, [&](const auto slotOf) {
-          const auto vertex = [&](std::uint32_t position) { return shaded + slotOf(position) * stride; };
-          visitRuns(state.topology, runs, runCount, begin, end,
-                    [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-                      switch (verticesPerPrimitive(state.topology)) {
-                        case 1: processor.point(id, vertex(i0)); break;
-                        case 2: processor.line(id, vertex(i0), vertex(i1)); break;
-                        default:
-                          if (prep) {
+          if (prep) {
+            // Prepared triangles, the common case, have a loop of their own: the general one's
+            // body is too large for g++ to inline, and its call per triangle cost the tiny
+            // triangles' frontend 2%.
+            visitRuns(state.topology, runs, runCount, begin, end,
+                      [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2)
+                          [[gnu::always_inline]] {
                             for (std::uint32_t k = 0; k < 3; ++k)
                               if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < d.count)
                                 prefetchVertex(slotOf(ahead), slots.uniqueCount, shaded, stride, prep);
                             const std::uint32_t s0 = slotOf(i0), s1 = slotOf(i1), s2 = slotOf(i2);
                             processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
                                                prep[s0], prep[s1], prep[s2]);
-                          } else {
-                            processor.triangle(id, vertex(i0), vertex(i1), vertex(i2));
-                          }
-                          break;
+                          });
+            return;
+          }
+          const auto vertex = [&](std::uint32_t position) { return shaded + slotOf(position) * stride; };
+          visitRuns(state.topology, runs, runCount, begin, end,
+                    [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+                      switch (verticesPerPrimitive(state.topology)) {
+                        case 1: processor.point(id, vertex(i0)); break;
+                        case 2: processor.line(id, vertex(i0), vertex(i1)); break;
+                        default: processor.triangle(id, vertex(i0), vertex(i1), vertex(i2)); break;
                       }
                     });
         });

@@ -36,15 +36,7 @@ void TileBins::insert(int chunk, const RasterPrimitive* p) {
   const int ty0 = std::max(0, p->minY >> tileShift_), ty1 = std::min(tilesY_ - 1, p->maxY >> tileShift_);
   auto& bins = chunks_[chunk];
   for (int ty = ty0; ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) {
-      Bin& bin = bins[ty * tilesX_ + tx];
-      bin.push_back(p);
-      // The bin's storage was last read by the core that rendered the tile: ask for its next
-      // line before the stores reach it (see FrameArena::prefetchForWrite). Only inside the
-      // storage, so as not to take lines of other threads' bins.
-      constexpr std::size_t kPointersPerLine = 64 / sizeof(const RasterPrimitive*);
-      if (bin.size() + kPointersPerLine < bin.capacity()) __builtin_prefetch(bin.data() + bin.size() + kPointersPerLine, 1);
-    }
+    for (int tx = tx0; tx <= tx1; ++tx) append(bins[ty * tilesX_ + tx], p);
 }
 
 Rect TileBins::tileRect(int tile) const {

@@ -4,6 +4,7 @@
 // order, so the order is the submission order whatever thread set up which chunk.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,6 +32,19 @@ class TileBins {
   FrameArena& chunkArena(int chunk) { return *arenas_[chunk]; }
   /// Appends the primitive to every tile its pixel bounds touch, in the given chunk.
   void insert(int chunk, const RasterPrimitive* primitive);
+  /// Appends `count` primitives in their order, as insert does one. Inline: batched setup bins
+  /// eight at a time, and most primitives touch one tile.
+  void insert(int chunk, const RasterPrimitive* const* primitives, int count) {
+    const int shift = tileShift_, lastX = tilesX_ - 1, lastY = tilesY_ - 1, columns = tilesX_;
+    Bin* bins = chunks_[chunk].data();
+    for (int i = 0; i < count; ++i) {
+      const RasterPrimitive* p = primitives[i];
+      const int tx0 = std::max(0, p->minX >> shift), tx1 = std::min(lastX, p->maxX >> shift);
+      const int ty0 = std::max(0, p->minY >> shift), ty1 = std::min(lastY, p->maxY >> shift);
+      for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) append(bins[ty * columns + tx], p);
+    }
+  }
 
   int tileCount() const { return tilesX_ * tilesY_; }
   /// Counts `bytes` more of setup records in the bins; returns the count since configure().
@@ -61,6 +75,14 @@ class TileBins {
 
  private:
   using Bin = std::vector<const RasterPrimitive*>;
+  static void append(Bin& bin, const RasterPrimitive* p) {
+    bin.push_back(p);
+    // The bin's storage was last read by the core that rendered the tile: ask for its next
+    // line before the stores reach it (see FrameArena::prefetchForWrite). Only inside the
+    // storage, so as not to take lines of other threads' bins.
+    constexpr std::size_t kPointersPerLine = 64 / sizeof(const RasterPrimitive*);
+    if (bin.size() + kPointersPerLine < bin.capacity()) __builtin_prefetch(bin.data() + bin.size() + kPointersPerLine, 1);
+  }
   static constexpr int kPrefetchDistance = 4;
   /// Bytes prefetched per primitive: the record with its varying planes and the start of its
   /// attribute array (a record without varyings has less; what follows is the next record).
