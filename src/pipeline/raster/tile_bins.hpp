@@ -83,7 +83,10 @@ class TileBins {
     constexpr std::size_t kPointersPerLine = 64 / sizeof(const RasterPrimitive*);
     if (bin.size() + kPointersPerLine < bin.capacity()) __builtin_prefetch(bin.data() + bin.size() + kPointersPerLine, 1);
   }
-  static constexpr int kPrefetchDistance = 4;
+  /// Primitives ahead: 16 kept a tiny triangle's first record load from waiting (backend 22.5
+  /// -> 21.6 ms for the tiny scene at 1 thread against 4, which session 19 found level with 12
+  /// while other costs hid it); the bunny level.
+  static constexpr int kPrefetchDistance = 16;
   /// Bytes prefetched per primitive: the record with its varying planes and the start of its
   /// attribute array (a record without varyings has less; what follows is the next record).
   static constexpr int kPrefetchBytes = static_cast<int>(sizeof(RasterPrimitive) + sizeof(VaryingPlanes)) + 64;
