@@ -495,12 +495,15 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
             // Prepared triangles, the common case, have a loop of their own: the general one's
             // body is too large for g++ to inline, and its call per triangle cost the tiny
             // triangles' frontend 2%.
+            // The values it reads by copy: through references, g++ reloads them after every
+            // store to the batch.
             visitRuns(state.topology, runs, runCount, begin, end,
-                      [&](std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2)
+                      [&processor, slotOf, shaded, stride, prep, unique = slots.uniqueCount, count = d.count](
+                          std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2)
                           [[gnu::always_inline]] {
                             for (std::uint32_t k = 0; k < 3; ++k)
-                              if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < d.count)
-                                prefetchVertex(slotOf(ahead), slots.uniqueCount, shaded, stride, prep);
+                              if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < count)
+                                prefetchVertex(slotOf(ahead), unique, shaded, stride, prep);
                             const std::uint32_t s0 = slotOf(i0), s1 = slotOf(i1), s2 = slotOf(i2);
                             processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
                                                prep[s0], prep[s1], prep[s2]);
