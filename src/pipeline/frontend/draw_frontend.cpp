@@ -139,13 +139,13 @@ class PrimitiveProcessor {
       }
       return triangle(id, a, b, c);
     }
-    const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     if (setsUpInBatches_) {
       batched_[batch_.count] = {id, {a, b, c}};
-      batch_.add(w[0], w[1], w[2]);
+      batch_.add(pa, pb, pc);
       if (batch_.count == kTriangleBatch) flushBatch();
       return;
     }
+    const WindowVertex w[3] = {{pa.x, pa.y, pa.z, pa.invW}, {pb.x, pb.y, pb.z, pb.invW}, {pc.x, pc.y, pc.z, pc.invW}};
     const vec4 p[3] = {position(a), position(b), position(c)};
     RasterPrimitive* prim = beginPrimitive();
     const SetupResult result = setupTriangle({{p[0], a + 4}, {p[1], b + 4}, {p[2], c + 4}}, w, a + 4, draw_,

@@ -32,8 +32,10 @@ struct TriangleBatch {
   double x[3][kTriangleBatch]{}, y[3][kTriangleBatch]{};  ///< snapped, 1/256 pixel
   double z[3][kTriangleBatch]{}, invW[3][kTriangleBatch]{};
 
-  void add(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
-    const WindowVertex* v[3] = {&a, &b, &c};
+  /// Appends a triangle of window vertices (WindowVertex, or any type with its members x, y,
+  /// z and invW, as the frontend's prepared vertices).
+  template <class Vertex> void add(const Vertex& a, const Vertex& b, const Vertex& c) {
+    const Vertex* v[3] = {&a, &b, &c};
     for (int i = 0; i < 3; ++i) {
       x[i][count] = static_cast<double>(v[i]->x);
       y[i][count] = static_cast<double>(v[i]->y);
