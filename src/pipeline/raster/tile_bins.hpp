@@ -33,16 +33,33 @@ class TileBins {
   /// Appends the primitive to every tile its pixel bounds touch, in the given chunk.
   void insert(int chunk, const RasterPrimitive* primitive);
   /// Appends `count` primitives in their order, as insert does one. Inline: batched setup bins
-  /// eight at a time, and most primitives touch one tile.
+  /// eight at a time, and most primitives touch one tile, often the one before them did too:
+  /// such a run goes into its bin at once.
   void insert(int chunk, const RasterPrimitive* const* primitives, int count) {
     const int shift = tileShift_, lastX = tilesX_ - 1, lastY = tilesY_ - 1, columns = tilesX_;
     Bin* bins = chunks_[chunk].data();
-    for (int i = 0; i < count; ++i) {
-      const RasterPrimitive* p = primitives[i];
-      const int tx0 = std::max(0, p->minX >> shift), tx1 = std::min(lastX, p->maxX >> shift);
-      const int ty0 = std::max(0, p->minY >> shift), ty1 = std::min(lastY, p->maxY >> shift);
-      for (int ty = ty0; ty <= ty1; ++ty)
-        for (int tx = tx0; tx <= tx1; ++tx) append(bins[ty * columns + tx], p);
+    struct Tiles {
+      int x0, x1, y0, y1;
+    };
+    const auto tilesOf = [&](const RasterPrimitive* p) {
+      return Tiles{std::max(0, p->minX >> shift), std::min(lastX, p->maxX >> shift), std::max(0, p->minY >> shift),
+                   std::min(lastY, p->maxY >> shift)};
+    };
+    for (int i = 0; i < count;) {
+      const Tiles t = tilesOf(primitives[i]);
+      if (t.x0 == t.x1 && t.y0 == t.y1) {
+        int end = i + 1;
+        for (; end < count; ++end) {
+          const Tiles next = tilesOf(primitives[end]);
+          if (next.x0 != t.x0 || next.x1 != t.x0 || next.y0 != t.y0 || next.y1 != t.y0) break;
+        }
+        appendRun(bins[t.y0 * columns + t.x0], primitives + i, end - i);
+        i = end;
+        continue;
+      }
+      for (int ty = t.y0; ty <= t.y1; ++ty)
+        for (int tx = t.x0; tx <= t.x1; ++tx) append(bins[ty * columns + tx], primitives[i]);
+      ++i;
     }
   }
 
@@ -77,9 +94,16 @@ class TileBins {
   using Bin = std::vector<const RasterPrimitive*>;
   static void append(Bin& bin, const RasterPrimitive* p) {
     bin.push_back(p);
-    // The bin's storage was last read by the core that rendered the tile: ask for its next
-    // line before the stores reach it (see FrameArena::prefetchForWrite). Only inside the
-    // storage, so as not to take lines of other threads' bins.
+    prefetchNextLine(bin);
+  }
+  static void appendRun(Bin& bin, const RasterPrimitive* const* run, int count) {
+    bin.insert(bin.end(), run, run + count);
+    prefetchNextLine(bin);
+  }
+  /// The bin's storage was last read by the core that rendered the tile: ask for its next
+  /// line before the stores reach it (see FrameArena::prefetchForWrite). Only inside the
+  /// storage, so as not to take lines of other threads' bins.
+  static void prefetchNextLine(const Bin& bin) {
     constexpr std::size_t kPointersPerLine = 64 / sizeof(const RasterPrimitive*);
     if (bin.size() + kPointersPerLine < bin.capacity()) __builtin_prefetch(bin.data() + bin.size() + kPointersPerLine, 1);
   }
