@@ -246,10 +246,9 @@ class PrimitiveProcessor {
     const RasterPrimitive* records[kTriangleBatch];
     for (int t = 0, k = 0; t < batch_.count; ++t) {
       if (!setup.kept[t]) continue;
-      RasterPrimitive* prim = createRecord(next, layout_, [&] { return batchTriangle(setup, t, vp, draw_, batched_[t].id); });
       float* attributes = floats_ > 0 ? reinterpret_cast<float*>(next + attributeOffset) : nullptr;
+      RasterPrimitive* prim = createBatchRecord(next, layout_, setup, t, vp, draw_, batched_[t].id, attributes);
       next += recordStride_;
-      storeBatchVaryingPlanes(setup, t, attributes, *prim);
       if (floats_ > 0) {
         const float* const* v = batched_[t].vertices;
         writeAttributes(draw_, v[0] + 4, v[1] + 4, v[2] + 4, v[0] + 4, attributes);

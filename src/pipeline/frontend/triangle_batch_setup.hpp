@@ -99,6 +99,24 @@ inline void storeBatchVaryingPlanes(const TriangleBatchSetup& setup, int lane, c
                      {setup.linear[2][lane], setup.linear[3][lane]});
 }
 
+/// Creates the record of triangle `lane` of a kept setup in `storage` (recordBytes(layout)
+/// bytes, aligned for RasterPrimitive), with the parts `layout` has, each written once; the
+/// frontend's path, which knows its draw's layout (storeVaryingPlanes would load it through
+/// the record's draw, after the record's stores).
+inline RasterPrimitive* createBatchRecord(void* storage, RecordLayout layout, const TriangleBatchSetup& setup,
+                                          int lane, const ViewportTransform& vp, const DrawContext& draw,
+                                          std::uint32_t primitiveId, const float* attributes) {
+  auto* record = new (storage) RasterPrimitive(batchTriangle(setup, lane, vp, draw, primitiveId));
+  if (layout.varyings)
+    new (&record->varyingPlanes()) VaryingPlanes{attributes,
+                                                 {setup.persp[0][lane], setup.persp[1][lane]},
+                                                 {setup.persp[2][lane], setup.persp[3][lane]}};
+  if (layout.linear)
+    new (&record->linearPlanes()) LinearPlanes{{setup.linear[0][lane], setup.linear[1][lane]},
+                                               {setup.linear[2][lane], setup.linear[3][lane]}};
+  return record;
+}
+
 /// Writes triangle `lane` of a kept setup into `out` with its parts (tests, benchmarks).
 inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
                                const DrawContext& draw, std::uint32_t primitiveId, const float* attributes,
