@@ -82,6 +82,9 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
 /// Triangles ahead of the one being assembled whose vertices are prefetched: a shaded vertex
 /// was written by whichever worker shaded its task, and a line another core wrote takes 110 ns
 /// to arrive here (22 ns from the core's own L3), about a triangle's whole setup time.
+/// Prepared triangles prefetch only their last vertex: in a mesh's order a triangle's new
+/// vertex is mostly its last, and the others were near one before it (the tiny triangles'
+/// frontend 32.4 -> 30.4 ms at 1 thread against all three, the bunny level).
 constexpr std::uint32_t kPrefetchTriangles = 8;
 
 /// Prefetches the shaded vertex and the preparation of a slot (none for a restart index's).
@@ -500,9 +503,8 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
                       [&processor, slotOf, shaded, stride, prep, unique = slots.uniqueCount, count = d.count](
                           std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2)
                           [[gnu::always_inline]] {
-                            for (std::uint32_t k = 0; k < 3; ++k)
-                              if (const std::uint32_t ahead = i0 + 3 * kPrefetchTriangles + k; ahead < count)
-                                prefetchVertex(slotOf(ahead), unique, shaded, stride, prep);
+                            if (const std::uint32_t ahead = i2 + 3 * kPrefetchTriangles; ahead < count)
+                              prefetchVertex(slotOf(ahead), unique, shaded, stride, prep);
                             const std::uint32_t s0 = slotOf(i0), s1 = slotOf(i1), s2 = slotOf(i2);
                             processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
                                                prep[s0], prep[s1], prep[s2]);
