@@ -87,15 +87,17 @@ ViewportSet* makeViewportSet(const PipelineState& state, int width, int height, 
 /// frontend 32.4 -> 30.4 ms at 1 thread against all three, the bunny level).
 constexpr std::uint32_t kPrefetchTriangles = 8;
 
-/// Prefetches the shaded vertex and the preparation of a slot (none for a restart index's).
+/// Prefetches the preparation of a slot (none for a restart index's), and with `varyings` its
+/// shaded vertex, which a prepared triangle reads only for its attributes.
 /// Always inlined: g++'s interprocedural analysis counts a prefetch as free of side effects,
 /// finds this function const, and drops the calls whose (void) result nobody uses.
 [[gnu::always_inline]] inline void prefetchVertex(std::uint32_t slot, std::uint32_t uniqueCount, const float* shaded,
-                                                  std::size_t stride, const VertexPrep* prep) {
+                                                  std::size_t stride, const VertexPrep* prep, bool varyings) {
   if (slot >= uniqueCount) return;
+  __builtin_prefetch(prep + slot);
+  if (!varyings) return;
   __builtin_prefetch(shaded + slot * stride);
   __builtin_prefetch(shaded + (slot + 1) * stride - 1);
-  __builtin_prefetch(prep + slot);
 }
 
 /// What one binned primitive takes of its chunk's arena: its record with the parts its draw's
@@ -500,11 +502,12 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
             // The values it reads by copy: through references, g++ reloads them after every
             // store to the batch.
             visitRuns(state.topology, runs, runCount, begin, end,
-                      [&processor, slotOf, shaded, stride, prep, unique = slots.uniqueCount, count = d.count](
+                      [&processor, slotOf, shaded, stride, prep, unique = slots.uniqueCount, count = d.count,
+                       varyings = in.draw->kernels->varyingFloats > 0](
                           std::uint32_t id, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2)
                           [[gnu::always_inline]] {
                             if (const std::uint32_t ahead = i2 + 3 * kPrefetchTriangles; ahead < count)
-                              prefetchVertex(slotOf(ahead), unique, shaded, stride, prep);
+                              prefetchVertex(slotOf(ahead), unique, shaded, stride, prep, varyings);
                             const std::uint32_t s0 = slotOf(i0), s1 = slotOf(i1), s2 = slotOf(i2);
                             processor.triangle(id, shaded + s0 * stride, shaded + s1 * stride, shaded + s2 * stride,
                                                prep[s0], prep[s1], prep[s2]);
