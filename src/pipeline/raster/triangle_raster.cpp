@@ -193,15 +193,6 @@ bool rasterizeWindow(const RasterPrimitive& t, const std::int64_t (&stepX)[3], c
 
 }  // namespace
 
-QuadWindow setUpQuadWindowInTile(const RasterPrimitive& t, const Rect& tile) {
-  const std::int32_t x0 = t.minX & ~1, y0 = t.minY & ~1;
-  std::uint32_t lanes = t.windowLanes;
-  const std::int32_t right = tile.x + tile.width - 1, bottom = tile.y + tile.height - 1;
-  if (x0 < tile.x || y0 < tile.y || x0 + 3 > right || y0 + 3 > bottom)
-    lanes &= quadWindowLanesWithin(tile.x - x0, right - x0, tile.y - y0, bottom - y0);
-  return {x0, y0, lanes};
-}
-
 void rasterizeTriangle(const RasterPrimitive& t, const Rect& tile, QuadEmitter& emitter) {
   if (emitter.samples() > 1) return rasterizeTriangleSamples(t, tile, emitter);
   if (t.windowLanes != 0 && emitter.takesQuads()) {
