@@ -15,7 +15,6 @@
 #include "triangle_batch_setup.hpp"
 #include "vertex_collection.hpp"
 #include "vertex_preparation.hpp"
-#include "softgpu/detail/vertex_kernel.hpp"
 
 namespace softgpu::detail {
 
@@ -498,9 +497,8 @@ void runDrawFrontend(const DrawInput& in, FrontendTarget& target, PipelineStatis
           if (prep) {
             // Prepared triangles, the common case, have a loop of their own: the general one's
             // body is too large for g++ to inline, and its call per triangle cost the tiny
-            // triangles' frontend 2%.
-            // The values it reads by copy: through references, g++ reloads them after every
-            // store to the batch.
+            // triangles' frontend 2%. It takes its values by copy: through references, g++
+            // loaded them again after every store to the batch.
             visitRuns(state.topology, runs, runCount, begin, end,
                       [&processor, slotOf, shaded, stride, prep, unique = slots.uniqueCount, count = d.count,
                        varyings = in.draw->kernels->varyingFloats > 0](

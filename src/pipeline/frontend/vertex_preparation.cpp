@@ -83,9 +83,9 @@ void prepareVertices(const float* shaded, std::size_t stride, std::uint32_t coun
     alignas(64) float position[4][kLaneCount];
     for (int j = 0; j < kLaneCount; ++j)
       for (int c = 0; c < 4; ++c) position[c][j] = shaded[(i + j) * stride + c];
-    // As shadeVertices does for its output.
-    __builtin_prefetch(out + i + kWritePrefetchVertices, 1);
-    __builtin_prefetch(out + i + kWritePrefetchVertices + kLaneCount - 1, 1);
+    // The output's lines a group ahead, as shadeVertices prefetches its own.
+    const auto* ahead = reinterpret_cast<const char*>(out + i + kWritePrefetchVertices);
+    for (std::size_t b = 0; b < kLaneCount * sizeof(VertexPrep); b += 64) __builtin_prefetch(ahead + b, 1);
     prepareLanes(position, vp, planes, out + i);
   }
   for (; i < count; ++i) {
