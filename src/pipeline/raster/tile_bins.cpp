@@ -31,14 +31,6 @@ int TileBins::addChunks(int count) {
   return first;
 }
 
-void TileBins::insert(int chunk, const RasterPrimitive* p) {
-  const int tx0 = std::max(0, p->minX >> tileShift_), tx1 = std::min(tilesX_ - 1, p->maxX >> tileShift_);
-  const int ty0 = std::max(0, p->minY >> tileShift_), ty1 = std::min(tilesY_ - 1, p->maxY >> tileShift_);
-  auto& bins = chunks_[chunk];
-  for (int ty = ty0; ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) append(bins[ty * tilesX_ + tx], p);
-}
-
 Rect TileBins::tileRect(int tile) const {
   const int tx = tile % tilesX_, ty = tile / tilesX_;
   const int x = tx * tileSize_, y = ty * tileSize_;

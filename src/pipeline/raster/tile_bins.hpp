@@ -31,7 +31,7 @@ class TileBins {
   /// Storage for the primitives of a chunk, reset with the bins.
   FrameArena& chunkArena(int chunk) { return *arenas_[chunk]; }
   /// Appends the primitive to every tile its pixel bounds touch, in the given chunk.
-  void insert(int chunk, const RasterPrimitive* primitive);
+  void insert(int chunk, const RasterPrimitive* primitive) { insert(chunk, &primitive, 1); }
   /// Appends `count` primitives in their order, as insert does one. Inline: batched setup bins
   /// eight at a time, and most primitives touch one tile, often the one before them did too:
   /// such a run goes into its bin at once.
