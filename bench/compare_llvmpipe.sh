@@ -162,9 +162,26 @@ run_one() {
   note "round $round/$R  $name  threads $threads  $tool  median ${median} ms  (RSS $((rss / 1024)) MiB)"
 }
 
+# Each vCPU's speed at a fixed Python loop (ms, lower is faster): on this shared VM a vCPU
+# whose host core runs someone else's work as well takes up to 1.8x as long as the other,
+# and every run that lands on it with it, which the load average does not show.
+probe_cpus() {
+  local c out=""
+  for ((c = 0; c < $(nproc); ++c)); do
+    out+="cpu$c $(taskset -c "$c" python3 -c '
+import time
+start = time.perf_counter()
+x = 0
+for i in range(3000000): x += i ^ 7
+print(round((time.perf_counter() - start) * 1000))') ms, "
+  done
+  echo "${out%, }"
+}
+
 note "R=$R rounds x N=$N frames; scenes: $SCENES; threads: $THREADS"
 # The load average says how much else ran on this shared machine while we measured.
 LOAD_BEFORE=$(cut -d' ' -f1-3 /proc/loadavg)
+PROBE_BEFORE=$(probe_cpus)
 # Which softgpu was measured: the commit, and whether the working tree differed from it.
 REVISION=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [[ $REVISION != unknown && -n $(git -C "$ROOT" status --porcelain --untracked-files=no 2>/dev/null) ]]; then
@@ -182,9 +199,10 @@ done
 
 # --- the table: medians of the per-run medians; 1 -> 2 thread speedup and Amdahl's serial fraction
 LOAD_AFTER=$(cut -d' ' -f1-3 /proc/loadavg)
-python3 - "$RESULTS" "$R" "$N" "$LOAD_BEFORE" "$LOAD_AFTER" "$REVISION" <<'PY'
+PROBE_AFTER=$(probe_cpus)
+python3 - "$RESULTS" "$R" "$N" "$LOAD_BEFORE" "$LOAD_AFTER" "$REVISION" "$PROBE_BEFORE" "$PROBE_AFTER" <<'PY'
 import json, statistics, sys, subprocess
-path, rounds, frames, load_before, load_after, revision = sys.argv[1:7]
+path, rounds, frames, load_before, load_after, revision, probe_before, probe_after = sys.argv[1:9]
 rows = [json.loads(line) for line in open(path)]
 scenes = list(dict.fromkeys(r["scene"] for r in rows))
 threads = sorted({r["threads_requested"] for r in rows})
@@ -216,7 +234,9 @@ first = {tool: next((r for r in rows if r["tool"] == tool), {}) for tool in ("so
 print(f"softgpu {revision} vs llvmpipe ({first['llvmpipe'].get('renderer', '?')}, {first['llvmpipe'].get('gl_version', '?')}); "
       f"CPU {cpu}, {first['llvmpipe'].get('cpus', '?')} CPUs; {rounds} rounds x {frames} timed frames per run "
       f"(after 1 warm-up), each run a separate process, the tools alternating. "
-      f"Load average (1, 5, 15 min) before: {load_before}, after: {load_after}.")
+      f"Load average (1, 5, 15 min) before: {load_before}, after: {load_after}. "
+      f"vCPU probe (a fixed Python loop; a vCPU much slower than another shares its host core): "
+      f"before {probe_before}; after {probe_after}.")
 print()
 print("| scene | size | shading | triangles | threads | softgpu ms | llvmpipe ms | ratio (llvmpipe/softgpu) "
       "| ratio per round (min–max) | softgpu frontend / backend ms | softgpu runs (min–max) | llvmpipe runs (min–max) "
