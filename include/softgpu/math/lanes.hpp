@@ -54,6 +54,8 @@ inline float abs(float a) { return std::fabs(a); }
 inline double abs(double a) { return std::fabs(a); }
 inline float floor(float a) { return std::floor(a); }
 inline float pow(float a, float b) { return std::pow(a, b); }
+/// a * b + c rounded once, for code that must give one vertex and lanes of them the same bits.
+inline float fma(float a, float b, float c) { return std::fma(a, b, c); }
 inline bool any(bool m) { return m; }
 inline bool all(bool m) { return m; }
 inline bool none(bool m) { return !m; }
@@ -70,6 +72,7 @@ stdx::simd<T, Abi> select(const typename stdx::simd<T, Abi>::mask_type& m,
 // unqualified calls (found by argument-dependent lookup) name the same functions.
 using stdx::abs;
 using stdx::floor;
+using stdx::fma;
 using stdx::max;
 using stdx::min;
 using stdx::pow;

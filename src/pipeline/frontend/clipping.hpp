@@ -3,7 +3,6 @@
 // lines against the whole view volume; whole-point culling.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 
 #include "softgpu/math/vec.hpp"
@@ -24,12 +23,14 @@ struct ClipPlanes {
   vec4 plane[kCount];
   float offset[kCount];
 
-  /// The dot product fused as g++ contracts it, spelled out so that the vertex preparation's
-  /// lanes (vertex_preparation.cpp) compute the same bits.
   float distance(int p, const vec4& position) const {
+    return distance<float>(p, position.x, position.y, position.z, position.w);
+  }
+  /// For one position (float) or lanes of them (Lanes, the vertex preparation): the dot
+  /// product fused as g++ contracted it, spelled out so that both give the same bits.
+  template <class F> F distance(int p, const F& x, const F& y, const F& z, const F& w) const {
     const vec4& n = plane[p];
-    return std::fma(position.w, n.w, std::fma(position.z, n.z, std::fma(position.x, n.x, position.y * n.y))) +
-           offset[p];
+    return fma(w, F(n.w), fma(z, F(n.z), fma(x, F(n.x), y * n.y))) + offset[p];
   }
 };
 

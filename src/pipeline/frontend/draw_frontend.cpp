@@ -350,11 +350,11 @@ class PrimitiveProcessor {
     return finishPrimitive(result, prim);
   }
 
-  /// A record with its defaults, or as `make` returns it (createRecord), and its attributes.
-  template <class... Make> RasterPrimitive* beginPrimitive(Make&&... make) {
+  /// A record with its defaults, and its attributes.
+  RasterPrimitive* beginPrimitive() {
     arena_.prefetchForWrite(kRecordWritePrefetch, recordBytes_);
     mark_ = arena_.mark();
-    RasterPrimitive* prim = allocateRecord(std::forward<Make>(make)...);
+    RasterPrimitive* prim = allocateRecord();
     attributes_ = allocateAttributes();
     return prim;
   }
@@ -374,9 +374,8 @@ class PrimitiveProcessor {
     return floats_ > 0 ? arena_.allocate<float>(3 * static_cast<std::size_t>(floats_)) : nullptr;
   }
 
-  template <class... Make> RasterPrimitive* allocateRecord(Make&&... make) {
-    return createRecord(arena_.allocateBytes(recordBytes(layout_), alignof(RasterPrimitive)), layout_,
-                        std::forward<Make>(make)...);
+  RasterPrimitive* allocateRecord() {
+    return createRecord(arena_.allocateBytes(recordBytes(layout_), alignof(RasterPrimitive)), layout_);
   }
 
   /// Bins a primitive that setup kept, or frees it; returns whether it was kept.

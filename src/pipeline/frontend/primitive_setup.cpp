@@ -69,14 +69,9 @@ ViewportTransform makeViewportTransform(const PipelineState& state, int targetWi
 }
 
 WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp) {
-  // Fused as g++ contracts it, spelled out so that the vertex preparation's lanes
-  // (vertex_preparation.cpp) compute the same bits.
-  const float invW = 1.0f / clip.w;
-  const float xw = std::fma(clip.x * invW, vp.scaleX, vp.offsetX);
-  const float yw = std::fma(clip.y * invW, vp.scaleY, vp.offsetY);
+  const WindowPosition<float> p = windowPosition<float>(clip.x, clip.y, clip.z, clip.w, vp);
   // lrint rounds to nearest with ties to even in the default rounding mode, as llvmpipe does.
-  return {std::lrint(xw * kSubpixelScale), std::lrint(yw * kSubpixelScale),
-          std::fma(clip.z * invW, vp.depthScale, vp.depthOffset), invW};
+  return {std::lrint(p.x), std::lrint(p.y), p.z, p.invW};
 }
 
 namespace {

@@ -68,6 +68,20 @@ struct WindowVertex {
   float invW;
 };
 
+/// Perspective divide and viewport transform of a clip position, before snapping: x and y in
+/// 1/256 pixel, for one position (float) or lanes of them (Lanes, the vertex preparation). The
+/// multiply-adds are fused as g++ contracted them, spelled out so that both give the same bits.
+template <class F> struct WindowPosition {
+  F x, y, z, invW;
+};
+template <class F>
+WindowPosition<F> windowPosition(const F& x, const F& y, const F& z, const F& w, const ViewportTransform& vp) {
+  const F invW = F(1.0f) / w;
+  constexpr float kScale = static_cast<float>(kSubpixelScale);
+  return {fma(x * invW, F(vp.scaleX), F(vp.offsetX)) * kScale, fma(y * invW, F(vp.scaleY), F(vp.offsetY)) * kScale,
+          fma(z * invW, F(vp.depthScale), F(vp.depthOffset)), invW};
+}
+
 /// Perspective divide, viewport transform and snapping of a clip position.
 WindowVertex toWindow(const vec4& clip, const ViewportTransform& vp);
 

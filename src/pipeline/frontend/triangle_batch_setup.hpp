@@ -67,7 +67,7 @@ void setupTriangleBatch(const TriangleBatch& batch, const ViewportTransform& vp,
                         TriangleBatchSetup& out);
 
 /// The record of triangle `lane` of a kept setup, as setupTriangle writes it but for the parts
-/// after it (storeBatchVaryingPlanes). Inline: it runs once per binned triangle.
+/// after it (createBatchRecord). Inline: it runs once per binned triangle.
 inline RasterPrimitive batchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
                                      const DrawContext& draw, std::uint32_t primitiveId) {
   // Within the viewport's pixels (a kept triangle covers some), so bounds within 16 bits.
@@ -90,15 +90,6 @@ inline RasterPrimitive batchTriangle(const TriangleBatchSetup& setup, int lane, 
           .edgeC = {setup.edgeC[0][lane], setup.edgeC[1][lane], setup.edgeC[2][lane]}};
 }
 
-/// Stores triangle `lane`'s varying planes in the parts after its record, with `attributes`
-/// (which the caller fills).
-inline void storeBatchVaryingPlanes(const TriangleBatchSetup& setup, int lane, const float* attributes,
-                                    RasterPrimitive& out) {
-  storeVaryingPlanes(out, attributes, {setup.persp[0][lane], setup.persp[1][lane]},
-                     {setup.persp[2][lane], setup.persp[3][lane]}, {setup.linear[0][lane], setup.linear[1][lane]},
-                     {setup.linear[2][lane], setup.linear[3][lane]});
-}
-
 /// Creates the record of triangle `lane` of a kept setup in `storage` (recordBytes(layout)
 /// bytes, aligned for RasterPrimitive), with the parts `layout` has, each written once; the
 /// frontend's path, which knows its draw's layout (storeVaryingPlanes would load it through
@@ -117,12 +108,12 @@ inline RasterPrimitive* createBatchRecord(void* storage, RecordLayout layout, co
   return record;
 }
 
-/// Writes triangle `lane` of a kept setup into `out` with its parts (tests, benchmarks).
+/// Writes triangle `lane` of a kept setup into `out` with the parts of its draw's layout, as
+/// the frontend creates it (tests, benchmarks).
 inline void writeBatchTriangle(const TriangleBatchSetup& setup, int lane, const ViewportTransform& vp,
                                const DrawContext& draw, std::uint32_t primitiveId, const float* attributes,
                                RasterPrimitive& out) {
-  out = batchTriangle(setup, lane, vp, draw, primitiveId);
-  storeBatchVaryingPlanes(setup, lane, attributes, out);
+  createBatchRecord(&out, draw.kernels->record, setup, lane, vp, draw, primitiveId, attributes);
 }
 
 }  // namespace softgpu::detail

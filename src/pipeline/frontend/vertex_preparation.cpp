@@ -33,9 +33,8 @@ namespace {
 
 using Codes = stdx::rebind_simd_t<std::uint32_t, Lanes>;
 
-/// prepareVertex for kLaneCount vertices, positions given by component: the same operations
-/// in the same order, lane by lane (ClipPlanes::distance and toWindow spell out their fused
-/// multiply-adds for this).
+/// prepareVertex for kLaneCount vertices, positions given by component: the same arithmetic
+/// (ClipPlanes::distance and windowPosition, which toWindow rounds), lane by lane.
 void prepareLanes(const float (&position)[4][kLaneCount], const ViewportTransform& vp, const ClipPlanes& planes,
                   VertexPrep* out) {
   const Lanes x(position[0], stdx::element_aligned), y(position[1], stdx::element_aligned);
@@ -43,18 +42,11 @@ void prepareLanes(const float (&position)[4][kLaneCount], const ViewportTransfor
   // The code is built as a float, a sum of distinct powers of two (exact), so that every mask
   // stays a float lane mask; it converts to its integer exactly.
   Lanes code(0.0f);
-  for (int i = 0; i < ClipPlanes::kCount; ++i) {
-    const vec4& n = planes.plane[i];
-    const Lanes distance = stdx::fma(w, Lanes(n.w), stdx::fma(z, Lanes(n.z), stdx::fma(x, Lanes(n.x), y * n.y))) +
-                           planes.offset[i];
-    stdx::where(!(distance >= 0.0f), code) += static_cast<float>(1u << i);
-  }
-  const Lanes invW = 1.0f / w;
-  const Lanes xs = stdx::fma(x * invW, Lanes(vp.scaleX), Lanes(vp.offsetX)) * static_cast<float>(kSubpixelScale);
-  const Lanes ys = stdx::fma(y * invW, Lanes(vp.scaleY), Lanes(vp.offsetY)) * static_cast<float>(kSubpixelScale);
-  const Lanes depth = stdx::fma(z * invW, Lanes(vp.depthScale), Lanes(vp.depthOffset));
+  for (int i = 0; i < ClipPlanes::kCount; ++i)
+    stdx::where(!(planes.distance(i, x, y, z, w) >= 0.0f), code) += static_cast<float>(1u << i);
+  const WindowPosition<Lanes> window = windowPosition(x, y, z, w, vp);
   // Rounded to nearest, ties to even, as lrint does; within the reach the integer is exact.
-  const Lanes rx = stdx::nearbyint(xs), ry = stdx::nearbyint(ys);
+  const Lanes rx = stdx::nearbyint(window.x), ry = stdx::nearbyint(window.y);
   constexpr float kReach = static_cast<float>(kBatchSetupReach);
   const LaneMask inReach = stdx::abs(rx) < kReach && stdx::abs(ry) < kReach;
   stdx::where(code == 0.0f && !inReach, code) = static_cast<float>(VertexPrep::kNoWindow);
@@ -69,8 +61,8 @@ void prepareLanes(const float (&position)[4][kLaneCount], const ViewportTransfor
   stdx::static_simd_cast<Codes>(code).copy_to(codes, stdx::element_aligned);
   ix.copy_to(xi, stdx::element_aligned);
   iy.copy_to(yi, stdx::element_aligned);
-  depth.copy_to(zf, stdx::element_aligned);
-  invW.copy_to(qf, stdx::element_aligned);
+  window.z.copy_to(zf, stdx::element_aligned);
+  window.invW.copy_to(qf, stdx::element_aligned);
   for (int j = 0; j < kLaneCount; ++j) out[j] = {codes[j], xi[j], yi[j], zf[j], qf[j]};
 }
 
